@@ -1,0 +1,73 @@
+//! Inverse kinematics of the wires: vectors, lengths, angles and the Jacobian of eq. (1).
+
+use super::geometry::Machine;
+use super::math::{Jacobian, PerWire, Pose, Twist, Vec2, cross, perp};
+
+/// The wires at one platform pose.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Wires<const N: usize> {
+    /// l_i = a_i − (x_P + R(φ) r_Bi/P): from attachment B_i to anchor A_i (m).
+    pub vectors: [Vec2; N],
+    /// Attachment vectors R(φ) r_Bi/P in the base frame (m).
+    pub attachments: [Vec2; N],
+    /// Wire lengths l_i = |l_i| (m).
+    pub lengths: PerWire<N>,
+    /// Wire angles α_i, l_i = l_i [cos α_i, sin α_i]ᵀ (rad).
+    pub angles: PerWire<N>,
+    /// Jacobian J of eq. (1); Jᵀτ is the wrench the tensions τ exert on the platform.
+    pub jacobian: Jacobian<N>,
+}
+
+impl<const N: usize> Wires<N> {
+    /// Wire geometry at `pose`. `None` if a wire has zero length (B_i on A_i), where
+    /// its direction α_i and so J are undefined.
+    pub fn at(machine: &Machine<N>, pose: &Pose) -> Option<Self> {
+        let p = Vec2::new(pose.x, pose.y);
+        let mut vectors = [Vec2::zeros(); N];
+        let mut attachments = [Vec2::zeros(); N];
+        let mut lengths = PerWire::<N>::zeros();
+        let mut angles = PerWire::<N>::zeros();
+        let mut jacobian = Jacobian::<N>::zeros();
+        for i in 0..N {
+            let b = machine.attachment(i, pose.z);
+            let l = machine.anchors[i] - p - b;
+            let len = l.norm();
+            if !(len > 0.0) {
+                return None;
+            }
+            let u = l / len;
+            vectors[i] = l;
+            attachments[i] = b;
+            lengths[i] = len;
+            angles[i] = u.y.atan2(u.x);
+            // eq. (1): [c_i, s_i, −r_B sin(φ + θ_i − α_i)] = [u, b × u].
+            jacobian[(i, 0)] = u.x;
+            jacobian[(i, 1)] = u.y;
+            jacobian[(i, 2)] = cross(&b, &u);
+        }
+        Some(Self { vectors, attachments, lengths, angles, jacobian })
+    }
+
+    /// Wire length rates l̇ = −J ẋ (eq. 1).
+    #[inline]
+    pub fn length_rates(&self, twist: &Twist) -> PerWire<N> {
+        -(self.jacobian * twist)
+    }
+
+    /// Wire length accelerations l̈ = −(J̇ ẋ + J ẍ), by differentiating l_i = |l_i| twice.
+    pub fn length_accelerations(&self, twist: &Twist, accel: &Twist) -> PerWire<N> {
+        let mut out = PerWire::<N>::zeros();
+        let v = Vec2::new(twist.x, twist.y);
+        let a = Vec2::new(accel.x, accel.y);
+        for i in 0..N {
+            let b = self.attachments[i];
+            let u = self.vectors[i] / self.lengths[i];
+            // l̇_vec = −ṗ − φ̇ E b,  l̈_vec = −p̈ − φ̈ E b + φ̇² b  (E: rotation by +90°)
+            let ld = -v - perp(&b) * twist.z;
+            let ldd = -a - perp(&b) * accel.z + b * (twist.z * twist.z);
+            let rate = u.dot(&ld);
+            out[i] = u.dot(&ldd) + (ld.norm_squared() - rate * rate) / self.lengths[i];
+        }
+        out
+    }
+}

@@ -1,0 +1,228 @@
+//! The physics of the paper, free of FFI and I/O. [`Simulation`] advances one sample at a
+//! time: [`Simulation::evaluate`] computes everything at time t from the tool path there,
+//! and [`Simulation::commit`] makes that sample the history the next one differences against.
+
+pub mod cutting;
+pub mod dynamics;
+pub mod error;
+pub mod geometry;
+pub mod kinematics;
+pub mod math;
+pub mod scenario;
+pub mod tensions;
+pub mod trajectory;
+pub mod wire_rope;
+pub mod wrench;
+
+pub use error::ModelError;
+pub use scenario::{Params, Scenario};
+
+use dynamics::SpoolAcceleration;
+use kinematics::Wires;
+use math::{PerWire, Vec2, Wrench};
+use tensions::TensionSolution;
+use trajectory::{PlatformMotion, ToolPath};
+use wrench::Contact;
+
+/// Everything computed at one sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Step<const N: usize> {
+    pub time: f64,
+    /// Tool tip C_2 and platform angle, with derivatives.
+    pub tip: ToolPath,
+    /// Platform pose, velocity and acceleration (eqs. 9, 11, 12).
+    pub motion: PlatformMotion,
+    pub lengths: PerWire<N>,
+    pub length_rates: PerWire<N>,
+    /// Wire angles α_i (rad).
+    pub wire_angles: PerWire<N>,
+    /// Spool angles β, speeds β̇ and accelerations β̈ (eqs. 4, 5).
+    pub spool_angles: PerWire<N>,
+    pub spool_speeds: PerWire<N>,
+    pub spool_accels: PerWire<N>,
+    pub contact: Contact,
+    /// Additional external wrench from the caller.
+    pub external: Wrench,
+    /// The wrench the wires exert, M ẍ − g − W (eq. 24).
+    pub required: Wrench,
+    pub solution: TensionSolution<N>,
+    /// Motor torques T (eq. 3).
+    pub torques: PerWire<N>,
+    /// Largest tension so far, including this sample, with its wire and time.
+    pub peak: Peak,
+}
+
+/// The largest tension seen.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Peak {
+    pub tension: f64,
+    pub wire: usize,
+    pub time: f64,
+}
+
+impl Default for Peak {
+    fn default() -> Self {
+        Self { tension: f64::NEG_INFINITY, wire: 0, time: 0.0 }
+    }
+}
+
+/// What the next sample needs from the committed ones.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct History<const N: usize> {
+    /// Samples committed so far.
+    pub count: u64,
+    pub last_time: f64,
+    pub last_spool_speeds: PerWire<N>,
+    /// Wire lengths at the first sample, where β = 0.
+    pub initial_lengths: PerWire<N>,
+    pub peak: Peak,
+    /// The last two committed tips (newest first), for derivative estimates.
+    pub tips: [(f64, Vec2, f64); 2],
+}
+
+impl<const N: usize> Default for History<N> {
+    fn default() -> Self {
+        Self {
+            count: 0,
+            last_time: 0.0,
+            last_spool_speeds: PerWire::zeros(),
+            initial_lengths: PerWire::zeros(),
+            peak: Peak::default(),
+            tips: [(0.0, Vec2::zeros(), 0.0); 2],
+        }
+    }
+}
+
+/// The model, stepped sample by sample.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Simulation<const N: usize> {
+    pub params: Params<N>,
+    pub history: History<N>,
+}
+
+impl<const N: usize> Simulation<N> {
+    pub fn new(params: Params<N>) -> Self {
+        let _ = geometry::Machine::<N>::REDUNDANCY;
+        Self { params, history: History::default() }
+    }
+
+    /// The tool tip of the planned path (Section 3) at time `t`.
+    pub fn planned_tip(&self, t: f64) -> ToolPath {
+        self.params.path.at(t)
+    }
+
+    /// A tip at `pos`, φ = `phi` with velocity and acceleration estimated by backward
+    /// differences over the last committed samples (second order once two exist).
+    pub fn estimate_tip(&self, t: f64, pos: Vec2, phi: f64) -> ToolPath {
+        let mut tip = ToolPath { pos, phi, ..ToolPath::default() };
+        let h = &self.history;
+        if h.count >= 1 && t > h.tips[0].0 {
+            let (t1, p1, f1) = h.tips[0];
+            let h1 = t - t1;
+            let v = (pos - p1) / h1;
+            let w = (phi - f1) / h1;
+            tip.vel = v;
+            tip.omega = w;
+            if h.count >= 2 && t1 > h.tips[1].0 {
+                let (t2, p2, f2) = h.tips[1];
+                let h2 = t1 - t2;
+                let (v2, w2) = ((p1 - p2) / h2, (f1 - f2) / h2);
+                // Quadratic through the three samples, differentiated at t.
+                let (ap, aw) = ((v - v2) / (h1 + h2), (w - w2) / (h1 + h2));
+                tip.vel = v + ap * h1;
+                tip.omega = w + aw * h1;
+                tip.acc = ap * 2.0;
+                tip.alpha = aw * 2.0;
+            }
+        }
+        tip
+    }
+
+    /// Everything at time `t` for the tool tip `tip`, specific energy `u_t` (J/m³) and an
+    /// additional external wrench on the platform.
+    pub fn evaluate(&self, t: f64, tip: &ToolPath, specific_energy: f64, external: &Wrench) -> Result<Step<N>, ModelError> {
+        let p = &self.params;
+        let h = &self.history;
+        if h.count > 0 && !(t > h.last_time) {
+            return Err(ModelError::TimeNotIncreasing { t, last: h.last_time });
+        }
+        let motion = trajectory::platform_motion(&p.tool, tip);
+        let wires = Wires::at(&p.machine, &motion.pose).ok_or_else(|| {
+            let wire = (0..N)
+                .find(|&i| {
+                    let b = p.machine.attachment(i, motion.pose.z);
+                    (p.machine.anchors[i] - Vec2::new(motion.pose.x, motion.pose.y) - b).norm() == 0.0
+                })
+                .unwrap_or(0);
+            ModelError::ZeroLengthWire { t, wire }
+        })?;
+        let length_rates = wires.length_rates(&motion.twist);
+        let contact = p.contact.contact(tip, specific_energy);
+        let required = dynamics::required_wrench(&p.machine, &motion.accel, &(contact.wrench() + external));
+        if !required.iter().all(|v| v.is_finite()) {
+            return Err(ModelError::NonFiniteResult { t, what: "the wrench on the platform" });
+        }
+        let solution = tensions::solve(&wires.jacobian, &required, &p.limits).map_err(|e| match e {
+            tensions::SolveError::Singular { condition } => ModelError::Singular { t, condition },
+            tensions::SolveError::IterationLimit => ModelError::SolverIterationLimit { t },
+        })?;
+        let spool_speeds = dynamics::spool_speeds(&p.machine, &length_rates);
+        let initial = if h.count == 0 { wires.lengths } else { h.initial_lengths };
+        let spool_angles = dynamics::spool_angles(&p.machine, &wires.lengths, &initial);
+        let spool_accels = match p.spool_acceleration {
+            SpoolAcceleration::BackwardDifference if h.count == 0 => PerWire::zeros(),
+            SpoolAcceleration::BackwardDifference => (spool_speeds - h.last_spool_speeds) / (t - h.last_time),
+            SpoolAcceleration::Analytic => {
+                -wires.length_accelerations(&motion.twist, &motion.accel).component_div(&p.machine.spool_radius)
+            }
+        };
+        let torques = dynamics::motor_torques(&p.machine, &solution.tensions, &spool_speeds, &spool_accels);
+        if !solution.tensions.iter().chain(torques.iter()).all(|v| v.is_finite()) {
+            return Err(ModelError::NonFiniteResult { t, what: "a wire tension or motor torque" });
+        }
+        let (wire, &tension) = solution.tensions.iter().enumerate().fold((0, &f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
+        let peak = if tension > h.peak.tension { Peak { tension, wire, time: t } } else { h.peak };
+        Ok(Step {
+            time: t,
+            tip: *tip,
+            motion,
+            lengths: wires.lengths,
+            length_rates,
+            wire_angles: wires.angles,
+            spool_angles,
+            spool_speeds,
+            spool_accels,
+            contact,
+            external: *external,
+            required,
+            solution,
+            torques,
+            peak,
+        })
+    }
+
+    /// Makes `step` the latest sample of the history.
+    pub fn commit(&mut self, step: &Step<N>) {
+        let h = &mut self.history;
+        if h.count == 0 {
+            h.initial_lengths = step.lengths;
+        }
+        h.count += 1;
+        h.last_time = step.time;
+        h.last_spool_speeds = step.spool_speeds;
+        h.peak = step.peak;
+        h.tips = [(step.time, step.tip.pos, step.tip.phi), h.tips[0]];
+    }
+
+    /// Forgets the history: the next sample is a first one again.
+    pub fn reset(&mut self) {
+        self.history = History::default();
+    }
+}
+
+impl Simulation<4> {
+    /// The paper's Section 3 scenario.
+    pub fn paper() -> Self {
+        Self::new(Scenario::default().params().expect("the default scenario is valid (tested)"))
+    }
+}

@@ -1,0 +1,482 @@
+//! A machine and a cut described in a TOML file. Every field defaults to the paper's
+//! Section 3; units are SI except angles (degrees, `_deg`) and specific energy (J/mm³).
+
+use serde::Deserialize;
+
+use super::cutting::{self, Cutting, MATERIALS};
+use super::dynamics::SpoolAcceleration;
+use super::error::ModelError;
+use super::geometry::Machine;
+use super::math::{PerWire, Vec2};
+use super::tensions::{MAX_WIRES, TensionLimits};
+use super::trajectory::{PlannedPath, Tool, Workpiece};
+use super::wire_rope::Family;
+use super::wrench::ContactModel;
+
+/// One value for every wire, or one per wire.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum PerWireValue {
+    All(f64),
+    Each(Vec<f64>),
+}
+
+impl PerWireValue {
+    pub fn get(&self, i: usize) -> f64 {
+        match self {
+            PerWireValue::All(v) => *v,
+            PerWireValue::Each(v) => v.get(i).copied().unwrap_or(f64::NAN),
+        }
+    }
+
+    /// Sets wire `i`'s value, keeping the others (`n` wires in all).
+    pub fn set(&mut self, i: usize, n: usize, value: f64) {
+        if let PerWireValue::All(v) = *self {
+            *self = PerWireValue::Each(vec![v; n]);
+        }
+        if let PerWireValue::Each(v) = self {
+            if v.len() < n {
+                v.resize(n, f64::NAN);
+            }
+            v[i] = value;
+        }
+    }
+}
+
+/// The whole scenario file.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Scenario {
+    pub machine: MachineSpec,
+    pub platform: PlatformSpec,
+    pub spools: SpoolSpec,
+    pub tool: ToolSpec,
+    pub workpiece: WorkpieceSpec,
+    pub cut: CutSpec,
+    pub material: MaterialSpec,
+    pub trajectory: TrajectorySpec,
+    pub limits: LimitSpec,
+    pub simulation: SimulationSpec,
+    pub wire: WireSpec,
+}
+
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MachineSpec {
+    /// Anchor positions a_i, [x, y] (m); their number is the number of wires.
+    pub anchors: Vec<[f64; 2]>,
+    /// r_Bi/P (m).
+    pub attachment_radius: PerWireValue,
+    /// θ_i (deg).
+    pub attachment_angles_deg: Vec<f64>,
+    /// g (m/s²).
+    pub gravity: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PlatformSpec {
+    /// m (kg).
+    pub mass: f64,
+    /// I_z (kg·m²).
+    pub inertia: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SpoolSpec {
+    /// r_p (m).
+    pub radius: PerWireValue,
+    /// I_p (kg·m²).
+    pub inertia: PerWireValue,
+    /// c_m (N·m·s).
+    pub damping: PerWireValue,
+}
+
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ToolSpec {
+    /// |r_C1/P| (m).
+    pub mount_radius: f64,
+    /// θ_c1 (deg).
+    pub mount_angle_deg: f64,
+    /// |r_C2/C1| (m).
+    pub length: f64,
+    /// θ_c2 (deg), from the direction of r_C1/P.
+    pub angle_deg: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct WorkpieceSpec {
+    /// W1 and W2, the ends of the surface to cut (m).
+    pub w1: [f64; 2],
+    pub w2: [f64; 2],
+}
+
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct CutSpec {
+    /// d_ct (m).
+    pub depth: f64,
+    /// w_c (m).
+    pub width: f64,
+    /// r_W5/W3 (m).
+    pub approach: f64,
+    /// r_W6/W4 (m).
+    pub retract: f64,
+    /// μ_k.
+    pub friction: f64,
+    /// α_r (deg).
+    pub rake_angle_deg: f64,
+}
+
+/// Specific energy: Table 1's minimum or maximum for the material, or a value in J/mm³.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum EnergySpec {
+    Level(EnergyLevel),
+    Value(f64),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum EnergyLevel {
+    Min,
+    Max,
+}
+
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MaterialSpec {
+    /// A key of Table 1 (`aluminium`, `steel`, …), or `custom`.
+    pub name: String,
+    /// "min", "max" or J/mm³.
+    pub specific_energy: EnergySpec,
+    /// Multiply the specific energy by 1.25 (Table 1).
+    pub dull_tool: bool,
+}
+
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TrajectorySpec {
+    /// When the tip leaves W5 (s).
+    pub start_time: f64,
+    /// Time from W5 to W6 (s).
+    pub duration: f64,
+    /// φ at W5 and at W6 (deg).
+    pub phi_start_deg: f64,
+    pub phi_end_deg: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LimitSpec {
+    /// τ_min (N).
+    pub tension_min: f64,
+    /// τ_max (N).
+    pub tension_max: f64,
+    /// Peak tension × safety factor = required breaking strength.
+    pub safety_factor: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SimulationSpec {
+    /// Δt (s).
+    pub dt: f64,
+    /// Last sample time (s).
+    pub end_time: f64,
+    /// "backward-difference" (eq. 5) or "analytic".
+    pub spool_acceleration: SpoolAccelerationSpec,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SpoolAccelerationSpec {
+    #[default]
+    BackwardDifference,
+    Analytic,
+}
+
+#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct WireSpec {
+    /// "any", "galvanized" or "stainless".
+    pub family: Family,
+}
+
+impl Default for MachineSpec {
+    fn default() -> Self {
+        Self {
+            anchors: vec![[-1.0, -0.75], [1.0, -0.75], [1.0, 0.75], [-1.0, 0.75]],
+            attachment_radius: PerWireValue::All(0.125),
+            attachment_angles_deg: vec![225.0, 315.0, 45.0, 135.0],
+            gravity: 9.81,
+        }
+    }
+}
+impl Default for PlatformSpec {
+    fn default() -> Self {
+        Self { mass: 2.0, inertia: 0.0144 }
+    }
+}
+impl Default for SpoolSpec {
+    fn default() -> Self {
+        Self { radius: PerWireValue::All(0.05), inertia: PerWireValue::All(0.0008), damping: PerWireValue::All(0.01) }
+    }
+}
+impl Default for ToolSpec {
+    fn default() -> Self {
+        Self { mount_radius: 0.12, mount_angle_deg: 240.0, length: 0.12, angle_deg: 50.0 }
+    }
+}
+impl Default for WorkpieceSpec {
+    fn default() -> Self {
+        Self { w1: [-0.25, -0.4], w2: [0.5, -0.3] }
+    }
+}
+impl Default for CutSpec {
+    fn default() -> Self {
+        Self { depth: 0.001, width: 0.004, approach: 0.2, retract: 0.2, friction: 0.5, rake_angle_deg: 10.0 }
+    }
+}
+impl Default for MaterialSpec {
+    fn default() -> Self {
+        Self { name: "aluminium".into(), specific_energy: EnergySpec::Level(EnergyLevel::Min), dull_tool: false }
+    }
+}
+impl Default for TrajectorySpec {
+    fn default() -> Self {
+        Self { start_time: 0.0, duration: 10.0, phi_start_deg: 0.0, phi_end_deg: 2.0 }
+    }
+}
+impl Default for LimitSpec {
+    fn default() -> Self {
+        Self { tension_min: 2.0, tension_max: DEFAULT_TENSION_MAX, safety_factor: 3.0 }
+    }
+}
+impl Default for SimulationSpec {
+    fn default() -> Self {
+        Self { dt: 0.01, end_time: 10.0, spool_acceleration: SpoolAccelerationSpec::BackwardDifference }
+    }
+}
+impl Default for Scenario {
+    fn default() -> Self {
+        Self {
+            machine: MachineSpec::default(),
+            platform: PlatformSpec::default(),
+            spools: SpoolSpec::default(),
+            tool: ToolSpec::default(),
+            workpiece: WorkpieceSpec::default(),
+            cut: CutSpec::default(),
+            material: MaterialSpec::default(),
+            trajectory: TrajectorySpec::default(),
+            limits: LimitSpec::default(),
+            simulation: SimulationSpec::default(),
+            wire: WireSpec::default(),
+        }
+    }
+}
+
+/// τ_max when the scenario gives none (N). The paper sets no upper bound; 70 kN is what the
+/// strongest rope of the catalogue (3/4 in, 49,600 lbf = 220.6 kN) carries at the default
+/// safety factor of 3, rounded down.
+pub const DEFAULT_TENSION_MAX: f64 = 70_000.0;
+
+/// The physics parameters of a scenario for `N` wires, validated.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Params<const N: usize> {
+    pub machine: Machine<N>,
+    pub tool: Tool,
+    pub contact: ContactModel,
+    pub path: PlannedPath,
+    pub limits: TensionLimits,
+    pub spool_acceleration: SpoolAcceleration,
+    pub safety_factor: f64,
+    pub family: Family,
+}
+
+fn check(name: &str, value: f64, ok: bool, rule: &str) -> Result<f64, ModelError> {
+    if value.is_finite() && ok {
+        Ok(value)
+    } else {
+        Err(ModelError::invalid(name, format!("{rule}, got {value}")))
+    }
+}
+fn positive(name: &str, v: f64) -> Result<f64, ModelError> {
+    check(name, v, v > 0.0, "must be a positive number")
+}
+fn non_negative(name: &str, v: f64) -> Result<f64, ModelError> {
+    check(name, v, v >= 0.0, "must be zero or positive")
+}
+fn finite(name: &str, v: f64) -> Result<f64, ModelError> {
+    check(name, v, true, "must be finite")
+}
+
+impl Scenario {
+    /// Parses a scenario file; errors name the field and what is wrong with it.
+    pub fn from_toml(text: &str) -> Result<Self, String> {
+        let s: Scenario = toml::from_str(text).map_err(|e| e.to_string())?;
+        s.validate().map_err(|e| e.to_string())?;
+        Ok(s)
+    }
+
+    /// The number of wires (anchors).
+    pub fn wires(&self) -> usize {
+        self.machine.anchors.len()
+    }
+
+    /// The specific energy u_t before the dull-tool factor (J/m³).
+    pub fn specific_energy(&self) -> Result<f64, ModelError> {
+        let name = "material.specific_energy";
+        match (&self.material.specific_energy, cutting::material(&self.material.name)) {
+            (EnergySpec::Value(v), _) => Ok(non_negative(name, *v)? * 1e9),
+            (EnergySpec::Level(level), Some(m)) => {
+                Ok(if *level == EnergyLevel::Min { m.min_energy } else { m.max_energy })
+            }
+            (EnergySpec::Level(_), None) => Err(ModelError::invalid(
+                name,
+                format!("\"min\"/\"max\" need a Table 1 material, but material.name is {:?}", self.material.name),
+            )),
+        }
+    }
+
+    /// Checks every field that the type does not already constrain.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let n = self.wires();
+        if !(4..=MAX_WIRES).contains(&n) {
+            return Err(ModelError::invalid("machine.anchors", format!("needs 4 to {MAX_WIRES} anchors, got {n}")));
+        }
+        if self.machine.attachment_angles_deg.len() != n {
+            return Err(ModelError::invalid(
+                "machine.attachment_angles_deg",
+                format!("needs one angle per anchor ({n}), got {}", self.machine.attachment_angles_deg.len()),
+            ));
+        }
+        for (field, v) in [
+            ("machine.attachment_radius", &self.machine.attachment_radius),
+            ("spools.radius", &self.spools.radius),
+            ("spools.inertia", &self.spools.inertia),
+            ("spools.damping", &self.spools.damping),
+        ] {
+            if let PerWireValue::Each(list) = v {
+                if list.len() != n {
+                    return Err(ModelError::invalid(field, format!("needs one value per anchor ({n}), got {}", list.len())));
+                }
+            }
+        }
+        for (i, a) in self.machine.anchors.iter().enumerate() {
+            finite(&format!("machine.anchors[{}].x", i + 1), a[0])?;
+            finite(&format!("machine.anchors[{}].y", i + 1), a[1])?;
+        }
+        for i in 0..n {
+            non_negative(&format!("machine.attachment_radius[{}]", i + 1), self.machine.attachment_radius.get(i))?;
+            finite(&format!("machine.attachment_angles_deg[{}]", i + 1), self.machine.attachment_angles_deg[i])?;
+            positive(&format!("spools.radius[{}]", i + 1), self.spools.radius.get(i))?;
+            non_negative(&format!("spools.inertia[{}]", i + 1), self.spools.inertia.get(i))?;
+            non_negative(&format!("spools.damping[{}]", i + 1), self.spools.damping.get(i))?;
+        }
+        finite("machine.gravity", self.machine.gravity)?;
+        positive("platform.mass", self.platform.mass)?;
+        positive("platform.inertia", self.platform.inertia)?;
+        non_negative("tool.mount_radius", self.tool.mount_radius)?;
+        finite("tool.mount_angle_deg", self.tool.mount_angle_deg)?;
+        non_negative("tool.length", self.tool.length)?;
+        finite("tool.angle_deg", self.tool.angle_deg)?;
+        for (k, w) in [("workpiece.w1", self.workpiece.w1), ("workpiece.w2", self.workpiece.w2)] {
+            finite(&format!("{k}[0]"), w[0])?;
+            finite(&format!("{k}[1]"), w[1])?;
+        }
+        if self.workpiece.w1 == self.workpiece.w2 {
+            return Err(ModelError::invalid("workpiece.w2", "must differ from workpiece.w1 (the surface has no extent)"));
+        }
+        non_negative("cut.depth", self.cut.depth)?;
+        non_negative("cut.width", self.cut.width)?;
+        non_negative("cut.approach", self.cut.approach)?;
+        non_negative("cut.retract", self.cut.retract)?;
+        non_negative("cut.friction", self.cut.friction)?;
+        check("cut.rake_angle_deg", self.cut.rake_angle_deg, self.cut.rake_angle_deg.abs() < 90.0, "must lie in (−90, 90)")?;
+        if self.material.name != "custom" && cutting::material(&self.material.name).is_none() {
+            let keys: Vec<&str> = MATERIALS.iter().map(|m| m.key).collect();
+            return Err(ModelError::invalid(
+                "material.name",
+                format!("unknown material {:?}; use one of {} or \"custom\"", self.material.name, keys.join(", ")),
+            ));
+        }
+        self.specific_energy()?;
+        finite("trajectory.start_time", self.trajectory.start_time)?;
+        positive("trajectory.duration", self.trajectory.duration)?;
+        finite("trajectory.phi_start_deg", self.trajectory.phi_start_deg)?;
+        finite("trajectory.phi_end_deg", self.trajectory.phi_end_deg)?;
+        non_negative("limits.tension_min", self.limits.tension_min)?;
+        check(
+            "limits.tension_max",
+            self.limits.tension_max,
+            self.limits.tension_max > self.limits.tension_min,
+            &format!("must exceed limits.tension_min ({} N)", self.limits.tension_min),
+        )?;
+        check("limits.safety_factor", self.limits.safety_factor, self.limits.safety_factor >= 1.0, "must be at least 1")?;
+        positive("simulation.dt", self.simulation.dt)?;
+        check("simulation.end_time", self.simulation.end_time, self.simulation.end_time >= 0.0, "must be zero or positive")?;
+        let steps = self.simulation.end_time / self.simulation.dt;
+        check("simulation.dt", self.simulation.dt, steps <= 1e8, "gives more than 10^8 samples over simulation.end_time")?;
+        Ok(())
+    }
+
+    /// The validated physics for `N` wires (`N` must equal `self.wires()`).
+    pub fn params<const N: usize>(&self) -> Result<Params<N>, ModelError> {
+        self.validate()?;
+        if self.wires() != N {
+            return Err(ModelError::invalid("machine.anchors", format!("this build needs exactly {N} anchors, got {}", self.wires())));
+        }
+        let deg = f64::to_radians;
+        let m = &self.machine;
+        let machine = Machine::<N> {
+            anchors: std::array::from_fn(|i| Vec2::new(m.anchors[i][0], m.anchors[i][1])),
+            attach_radius: PerWire::from_fn(|i, _| m.attachment_radius.get(i)),
+            attach_angle: PerWire::from_fn(|i, _| deg(m.attachment_angles_deg[i])),
+            mass: self.platform.mass,
+            inertia: self.platform.inertia,
+            spool_radius: PerWire::from_fn(|i, _| self.spools.radius.get(i)),
+            spool_inertia: PerWire::from_fn(|i, _| self.spools.inertia.get(i)),
+            spool_damping: PerWire::from_fn(|i, _| self.spools.damping.get(i)),
+            gravity: m.gravity,
+        };
+        let tool = Tool {
+            mount_radius: self.tool.mount_radius,
+            mount_angle: deg(self.tool.mount_angle_deg),
+            length: self.tool.length,
+            angle: deg(self.tool.angle_deg),
+        };
+        let w = &self.workpiece;
+        let workpiece = Workpiece {
+            w1: Vec2::new(w.w1[0], w.w1[1]),
+            w2: Vec2::new(w.w2[0], w.w2[1]),
+            depth: self.cut.depth,
+            approach: self.cut.approach,
+            retract: self.cut.retract,
+        };
+        let cutting = Cutting {
+            width: self.cut.width,
+            friction: self.cut.friction,
+            rake_angle: deg(self.cut.rake_angle_deg),
+            dull_tool: self.material.dull_tool,
+        };
+        let tr = &self.trajectory;
+        let path = PlannedPath::new(&workpiece.points(), tr.start_time, tr.duration, deg(tr.phi_start_deg), deg(tr.phi_end_deg));
+        Ok(Params {
+            contact: ContactModel::new(workpiece, cutting, &tool),
+            machine,
+            tool,
+            path,
+            limits: TensionLimits { min: self.limits.tension_min, max: self.limits.tension_max },
+            spool_acceleration: match self.simulation.spool_acceleration {
+                SpoolAccelerationSpec::BackwardDifference => SpoolAcceleration::BackwardDifference,
+                SpoolAccelerationSpec::Analytic => SpoolAcceleration::Analytic,
+            },
+            safety_factor: self.limits.safety_factor,
+            family: self.wire.family,
+        })
+    }
+}

@@ -1,0 +1,435 @@
+//! Redundancy resolution at the torque level (eqs. 26–33).
+//!
+//! Every tension vector that balances the wrench, Jᵀτ = w, is τ = τ_p + Nλ with τ_p the
+//! minimum-norm particular solution (eq. 27) and N an orthonormal basis of the null space
+//! of Jᵀ (eq. 29). Since τ_p ⟂ range(N), ‖τ‖² = ‖τ_p‖² + ‖λ‖², so the least-norm tension
+//! vector within [τ_min, τ_max] is τ_p + Nλ* with λ* the least-norm point of the feasible
+//! polytope {λ : τ_min ≤ τ_p + Nλ ≤ τ_max} (SPEC-NOTES 7). For r = 1 that polytope is an
+//! interval; for r > 1 a dual active-set method (Goldfarb–Idnani with identity Hessian)
+//! finds λ* exactly in finitely many steps, or proves the polytope empty.
+
+use super::math::{Jacobian, PerWire, Wrench};
+
+/// Largest number of wires the solver's fixed-size workspace holds.
+pub const MAX_WIRES: usize = 12;
+const MAX_DIM: usize = 2 * MAX_WIRES;
+const MAX_CONS: usize = 2 * MAX_WIRES;
+
+/// Tension bounds 0 ≤ τ_min ≤ τ_i ≤ τ_max (eq. 26), N.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TensionLimits {
+    pub min: f64,
+    pub max: f64,
+}
+
+/// Why no tension vector could be computed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SolveError {
+    /// Jᵀ has rank < 3: the wires cannot balance every wrench at this pose.
+    Singular { condition: f64 },
+    /// The active-set iteration exceeded its bound (never seen; reported, not hidden).
+    IterationLimit,
+}
+
+/// The resolved tensions at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TensionSolution<const N: usize> {
+    /// τ = τ_p + Nλ; Jᵀτ = w holds to round-off, feasible or not.
+    pub tensions: PerWire<N>,
+    /// τ_p = J^{T#} w (eq. 27).
+    pub particular: PerWire<N>,
+    /// Some tension vector within [τ_min, τ_max] balances the wrench.
+    pub feasible: bool,
+    /// λ (first r entries used). For r = 1 the null vector is signed so that Σ n_i ≥ 0.
+    pub lambda: [f64; N],
+    /// For r = 1, the feasible interval [λ_lo, λ_hi] (λ_lo > λ_hi when infeasible).
+    pub interval: Option<(f64, f64)>,
+    /// min_i min(τ_i − τ_min, τ_max − τ_i): negative when a bound is violated (N).
+    pub margin: f64,
+    /// The wire that attains `margin` (0-based).
+    pub binding_wire: usize,
+    /// Largest bound violation max(0, −margin) (N); 0 when feasible.
+    pub violation: f64,
+}
+
+/// Householder QR of J (n×3), giving τ_p and the null space of Jᵀ.
+#[derive(Clone, Copy, Debug)]
+pub struct Decomposition<const N: usize> {
+    /// Householder vectors v_k (zero above row k), Q = H_0 H_1 H_2, H_k = I − 2 v vᵀ / vᵀv.
+    v: [PerWire<N>; 3],
+    /// Upper triangle of R (J = Q [R; 0]).
+    r: [[f64; 3]; 3],
+}
+
+impl<const N: usize> Decomposition<N> {
+    /// Relative size of R's smallest pivot below which Jᵀ is treated as rank-deficient.
+    pub const SINGULAR: f64 = 1e-10;
+
+    pub fn new(j: &Jacobian<N>) -> Result<Self, SolveError> {
+        let mut a = *j;
+        let mut v = [PerWire::<N>::zeros(); 3];
+        let mut r = [[0.0; 3]; 3];
+        for k in 0..3 {
+            let mut norm2 = 0.0;
+            for i in k..N {
+                norm2 += a[(i, k)] * a[(i, k)];
+            }
+            let norm = norm2.sqrt();
+            let alpha = if a[(k, k)] > 0.0 { -norm } else { norm };
+            let mut vk = PerWire::<N>::zeros();
+            for i in k..N {
+                vk[i] = a[(i, k)];
+            }
+            vk[k] -= alpha;
+            let vv = vk.norm_squared();
+            if vv > 0.0 {
+                for c in k..3 {
+                    let mut dot = 0.0;
+                    for i in k..N {
+                        dot += vk[i] * a[(i, c)];
+                    }
+                    let f = 2.0 * dot / vv;
+                    for i in k..N {
+                        a[(i, c)] -= f * vk[i];
+                    }
+                }
+            }
+            v[k] = vk;
+            for c in k..3 {
+                r[k][c] = a[(k, c)];
+            }
+        }
+        let big = r[0][0].abs().max(r[1][1].abs()).max(r[2][2].abs());
+        let small = r[0][0].abs().min(r[1][1].abs()).min(r[2][2].abs());
+        if !(small > Self::SINGULAR * big) {
+            return Err(SolveError::Singular { condition: if small > 0.0 { big / small } else { f64::INFINITY } });
+        }
+        Ok(Self { v, r })
+    }
+
+    /// Q y (applies H_0 H_1 H_2 to y).
+    fn q_mul(&self, mut y: PerWire<N>) -> PerWire<N> {
+        for k in (0..3).rev() {
+            let vk = &self.v[k];
+            let vv = vk.norm_squared();
+            if vv > 0.0 {
+                let f = 2.0 * vk.dot(&y) / vv;
+                y -= vk * f;
+            }
+        }
+        y
+    }
+
+    /// τ_p = J (JᵀJ)⁻¹ w = Q [R⁻ᵀ w; 0] (eq. 27).
+    pub fn particular(&self, w: &Wrench) -> PerWire<N> {
+        let r = &self.r;
+        let y0 = w[0] / r[0][0];
+        let y1 = (w[1] - r[0][1] * y0) / r[1][1];
+        let y2 = (w[2] - r[0][2] * y0 - r[1][2] * y1) / r[2][2];
+        let mut y = PerWire::<N>::zeros();
+        y[0] = y0;
+        y[1] = y1;
+        y[2] = y2;
+        self.q_mul(y)
+    }
+
+    /// Column `k` (0 ≤ k < r) of the orthonormal null-space basis N of Jᵀ (eq. 29).
+    pub fn null_vector(&self, k: usize) -> PerWire<N> {
+        let mut e = PerWire::<N>::zeros();
+        e[3 + k] = 1.0;
+        let n = self.q_mul(e);
+        if N == 4 && n.sum() < 0.0 { -n } else { n }
+    }
+}
+
+/// Resolves the redundancy for the wrench `w` the wires must exert (eq. 24).
+pub fn solve<const N: usize>(j: &Jacobian<N>, w: &Wrench, limits: &TensionLimits) -> Result<TensionSolution<N>, SolveError> {
+    let dec = Decomposition::new(j)?;
+    let tau_p = dec.particular(w);
+    let r = N - 3;
+    let mut basis = [PerWire::<N>::zeros(); MAX_WIRES];
+    for (k, b) in basis.iter_mut().enumerate().take(r) {
+        *b = dec.null_vector(k);
+    }
+    let basis = &basis[..r];
+    let mut lambda = [0.0; N];
+    let mut interval = None;
+    let feasible;
+    if r == 1 {
+        let (lo, hi) = interval_r1(&tau_p, &basis[0], limits);
+        interval = Some((lo, hi));
+        feasible = lo <= hi;
+        if feasible {
+            lambda[0] = 0f64.max(lo).min(hi);
+        }
+    } else {
+        let mut ldp = Ldp::new(r);
+        for k in 0..N {
+            let row: [f64; MAX_WIRES] = std::array::from_fn(|c| if c < r { basis[c][k] } else { 0.0 });
+            ldp.push(&row[..r], limits.min - tau_p[k]);
+            let neg: [f64; MAX_WIRES] = std::array::from_fn(|c| -row[c]);
+            ldp.push(&neg[..r], tau_p[k] - limits.max);
+        }
+        match ldp.solve()? {
+            Some(x) => {
+                feasible = true;
+                lambda[..r].copy_from_slice(&x[..r]);
+            }
+            None => feasible = false,
+        }
+    }
+    if !feasible {
+        closest(&tau_p, basis, limits, &mut lambda)?;
+    }
+    let mut tensions = tau_p;
+    for (k, b) in basis.iter().enumerate() {
+        tensions += b * lambda[k];
+    }
+    let (margin, binding_wire) = margin(&tensions, limits);
+    Ok(TensionSolution {
+        tensions,
+        particular: tau_p,
+        feasible,
+        lambda,
+        interval,
+        margin,
+        binding_wire,
+        violation: if feasible { 0.0 } else { (-margin).max(0.0) },
+    })
+}
+
+/// The feasible interval of λ for r = 1: τ_min ≤ τ_p,i + n_i λ ≤ τ_max for all i
+/// (the eight inequalities of Section 3 when n = 4).
+pub fn interval_r1<const N: usize>(tau_p: &PerWire<N>, n: &PerWire<N>, limits: &TensionLimits) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    for i in 0..N {
+        let (a, b) = (limits.min - tau_p[i], limits.max - tau_p[i]);
+        if n[i] > 0.0 {
+            lo = lo.max(a / n[i]);
+            hi = hi.min(b / n[i]);
+        } else if n[i] < 0.0 {
+            lo = lo.max(b / n[i]);
+            hi = hi.min(a / n[i]);
+        } else if a > 0.0 || b < 0.0 {
+            return (f64::INFINITY, f64::NEG_INFINITY);
+        }
+    }
+    (lo, hi)
+}
+
+/// Smallest distance of any tension to its bounds, and the wire that has it.
+pub fn margin<const N: usize>(tau: &PerWire<N>, limits: &TensionLimits) -> (f64, usize) {
+    let mut best = (f64::INFINITY, 0);
+    for i in 0..N {
+        let m = (tau[i] - limits.min).min(limits.max - tau[i]);
+        if m < best.0 {
+            best = (m, i);
+        }
+    }
+    best
+}
+
+/// With no feasible λ: the balanced tensions with the least squared bound violation,
+/// ties broken toward least norm (weight `CLOSEST_NORM_WEIGHT` relative to the violation).
+fn closest<const N: usize>(tau_p: &PerWire<N>, basis: &[PerWire<N>], limits: &TensionLimits, lambda: &mut [f64; N]) -> Result<(), SolveError> {
+    let r = basis.len();
+    // Work in units of `scale` so that ε has the same meaning for every problem size.
+    let scale = tau_p.amax().max(limits.max.abs()).max(limits.min.abs()).max(1.0);
+    let sq = CLOSEST_NORM_WEIGHT.sqrt();
+    let mut ldp = Ldp::new(r + N);
+    // Variables y = (μ, s) with λ = μ·scale/√ε: ½‖y‖² = ½(ε‖λ/scale‖² + ‖s‖²), s_i ≥ violation_i.
+    for k in 0..N {
+        let mut row = [0.0; MAX_DIM];
+        for (c, b) in basis.iter().enumerate() {
+            row[c] = b[k] / sq;
+        }
+        row[r + k] = 1.0;
+        ldp.push(&row[..r + N], (limits.min - tau_p[k]) / scale);
+        for v in row.iter_mut().take(r) {
+            *v = -*v;
+        }
+        ldp.push(&row[..r + N], (tau_p[k] - limits.max) / scale);
+    }
+    let y = ldp.solve()?.ok_or(SolveError::IterationLimit)?;
+    for c in 0..r {
+        lambda[c] = y[c] * scale / sq;
+    }
+    Ok(())
+}
+
+/// Weight ε of ‖λ‖² against the squared violation when no feasible tension exists.
+pub const CLOSEST_NORM_WEIGHT: f64 = 1e-8;
+
+/// Least-distance problem min ½‖x‖² subject to a_jᵀ x ≥ b_j, on a fixed-size workspace.
+struct Ldp {
+    dim: usize,
+    m: usize,
+    a: [[f64; MAX_DIM]; MAX_CONS],
+    b: [f64; MAX_CONS],
+}
+
+impl Ldp {
+    fn new(dim: usize) -> Self {
+        Self { dim, m: 0, a: [[0.0; MAX_DIM]; MAX_CONS], b: [0.0; MAX_CONS] }
+    }
+
+    fn push(&mut self, a: &[f64], b: f64) {
+        self.a[self.m][..a.len()].copy_from_slice(a);
+        self.b[self.m] = b;
+        self.m += 1;
+    }
+
+    fn dot(&self, j: usize, x: &[f64; MAX_DIM]) -> f64 {
+        (0..self.dim).map(|i| self.a[j][i] * x[i]).sum()
+    }
+
+    /// Goldfarb–Idnani dual active set with H = I, started at the unconstrained minimum
+    /// x = 0. `Ok(None)`: the constraints are inconsistent.
+    fn solve(&self) -> Result<Option<[f64; MAX_DIM]>, SolveError> {
+        let dim = self.dim;
+        let scale = self.b[..self.m].iter().fold(1.0f64, |s, b| s.max(b.abs()));
+        let tol = 1e-12 * scale;
+        let mut x = [0.0; MAX_DIM];
+        let mut active = [0usize; MAX_DIM];
+        let mut u = [0.0; MAX_DIM]; // multipliers of the active constraints
+        let mut q = 0usize;
+        let mut basis = Basis::default();
+        let max_iter = 10 * (self.m + dim) + 50;
+        let mut iter = 0;
+        loop {
+            // Most violated constraint, measured in distance (|a_j| normalized).
+            let mut p = usize::MAX;
+            let mut worst = -tol;
+            for j in 0..self.m {
+                if active[..q].contains(&j) {
+                    continue;
+                }
+                let norm = (0..dim).map(|i| self.a[j][i] * self.a[j][i]).sum::<f64>().sqrt().max(f64::MIN_POSITIVE);
+                let s = (self.dot(j, &x) - self.b[j]) / norm;
+                if s < worst {
+                    worst = s;
+                    p = j;
+                }
+            }
+            if p == usize::MAX {
+                return Ok(Some(x));
+            }
+            let mut up = 0.0;
+            loop {
+                iter += 1;
+                if iter > max_iter {
+                    return Err(SolveError::IterationLimit);
+                }
+                let np = &self.a[p];
+                let (z, rr) = basis.directions(np, dim);
+                let zn = (0..dim).map(|i| z[i] * np[i]).sum::<f64>();
+                let np_norm2 = (0..dim).map(|i| np[i] * np[i]).sum::<f64>();
+                let full_step = zn > 1e-14 * np_norm2;
+                // Partial step: the largest t keeping the active multipliers ≥ 0.
+                let mut t1 = f64::INFINITY;
+                let mut l = usize::MAX;
+                for i in 0..q {
+                    if rr[i] > 0.0 {
+                        let t = u[i] / rr[i];
+                        if t < t1 {
+                            t1 = t;
+                            l = i;
+                        }
+                    }
+                }
+                let t2 = if full_step { -(self.dot(p, &x) - self.b[p]) / zn } else { f64::INFINITY };
+                if !full_step && l == usize::MAX {
+                    return Ok(None);
+                }
+                let t = t1.min(t2);
+                if full_step {
+                    for i in 0..dim {
+                        x[i] += t * z[i];
+                    }
+                }
+                for i in 0..q {
+                    u[i] -= t * rr[i];
+                }
+                up += t;
+                if full_step && t2 <= t1 {
+                    active[q] = p;
+                    u[q] = up;
+                    q += 1;
+                    basis.rebuild(&self.a, &active[..q], dim);
+                    break;
+                }
+                // Drop constraint l and try p again.
+                for i in l..q - 1 {
+                    active[i] = active[i + 1];
+                    u[i] = u[i + 1];
+                }
+                q -= 1;
+                basis.rebuild(&self.a, &active[..q], dim);
+            }
+        }
+    }
+}
+
+/// Orthonormal basis U of the active normals with N_A = U R, by Gram–Schmidt twice.
+struct Basis {
+    q: usize,
+    u: [[f64; MAX_DIM]; MAX_DIM],
+    r: [[f64; MAX_DIM]; MAX_DIM],
+}
+
+impl Default for Basis {
+    fn default() -> Self {
+        Self { q: 0, u: [[0.0; MAX_DIM]; MAX_DIM], r: [[0.0; MAX_DIM]; MAX_DIM] }
+    }
+}
+
+impl Basis {
+    fn rebuild(&mut self, a: &[[f64; MAX_DIM]; MAX_CONS], active: &[usize], dim: usize) {
+        self.q = 0;
+        for (k, &j) in active.iter().enumerate() {
+            let mut v = a[j];
+            for c in 0..k {
+                self.r[c][k] = 0.0;
+            }
+            for _ in 0..2 {
+                for c in 0..k {
+                    let d: f64 = (0..dim).map(|i| self.u[c][i] * v[i]).sum();
+                    self.r[c][k] += d;
+                    for i in 0..dim {
+                        v[i] -= d * self.u[c][i];
+                    }
+                }
+            }
+            let norm = (0..dim).map(|i| v[i] * v[i]).sum::<f64>().sqrt();
+            self.r[k][k] = norm;
+            for i in 0..dim {
+                self.u[k][i] = if norm > 0.0 { v[i] / norm } else { 0.0 };
+            }
+            self.q = k + 1;
+        }
+    }
+
+    /// z = (I − UUᵀ) n (primal direction) and R⁻¹ Uᵀ n (dual direction).
+    fn directions(&self, n: &[f64; MAX_DIM], dim: usize) -> ([f64; MAX_DIM], [f64; MAX_DIM]) {
+        let mut z = *n;
+        let mut d = [0.0; MAX_DIM];
+        for _ in 0..2 {
+            for c in 0..self.q {
+                let dc: f64 = (0..dim).map(|i| self.u[c][i] * z[i]).sum();
+                d[c] += dc;
+                for i in 0..dim {
+                    z[i] -= dc * self.u[c][i];
+                }
+            }
+        }
+        let mut rr = [0.0; MAX_DIM];
+        for k in (0..self.q).rev() {
+            let mut s = d[k];
+            for c in k + 1..self.q {
+                s -= self.r[k][c] * rr[c];
+            }
+            rr[k] = s / self.r[k][k];
+        }
+        (z, rr)
+    }
+}

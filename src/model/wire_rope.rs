@@ -1,0 +1,121 @@
+//! Wire selection: peak tension × safety factor → required minimum breaking strength →
+//! the smallest rope of the catalogue in `data/wire_ropes.toml` that meets it (Section 3).
+
+use serde::Deserialize;
+
+/// 1 lbf in N.
+pub const LBF: f64 = 4.448_221_615_260_5;
+/// 1 in in m.
+pub const INCH: f64 = 0.0254;
+
+/// One rope of the catalogue.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rope {
+    /// "galvanized" or "stainless".
+    pub family: String,
+    /// "7x19" or "6x19 IWRC".
+    pub construction: String,
+    /// Nominal diameter as sold, e.g. "3/8".
+    pub size: String,
+    /// Nominal diameter (m).
+    pub diameter: f64,
+    /// Minimum breaking strength (N).
+    pub breaking_strength: f64,
+}
+
+impl Rope {
+    /// E.g. `3/8 in (9.5 mm) galvanized 7x19, MBS 64.1 kN`.
+    pub fn describe(&self) -> String {
+        format!(
+            "{} in ({:.1} mm) {} {}, MBS {:.1} kN",
+            self.size,
+            self.diameter * 1e3,
+            self.family,
+            self.construction,
+            self.breaking_strength / 1e3
+        )
+    }
+}
+
+/// Which ropes a recommendation may choose from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Family {
+    #[default]
+    Any,
+    Galvanized,
+    Stainless,
+}
+
+impl Family {
+    fn admits(self, family: &str) -> bool {
+        match self {
+            Family::Any => true,
+            Family::Galvanized => family == "galvanized",
+            Family::Stainless => family == "stainless",
+        }
+    }
+}
+
+/// The ropes, sorted by diameter (galvanized before stainless at equal size).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Catalogue {
+    pub ropes: Vec<Rope>,
+}
+
+#[derive(Deserialize)]
+struct File {
+    rope: Vec<Group>,
+}
+#[derive(Deserialize)]
+struct Group {
+    family: String,
+    construction: String,
+    sizes: Vec<Size>,
+}
+#[derive(Deserialize)]
+struct Size {
+    diameter: String,
+    diameter_in: f64,
+    mbs_lbf: f64,
+}
+
+/// The catalogue's text, compiled in.
+pub const CATALOGUE_TOML: &str = include_str!("../../data/wire_ropes.toml");
+
+impl Catalogue {
+    /// The built-in catalogue.
+    pub fn builtin() -> Self {
+        Self::parse(CATALOGUE_TOML).expect("data/wire_ropes.toml is valid (tested)")
+    }
+
+    pub fn parse(text: &str) -> Result<Self, toml::de::Error> {
+        let file: File = toml::from_str(text)?;
+        let mut ropes: Vec<Rope> = file
+            .rope
+            .into_iter()
+            .flat_map(|g| {
+                g.sizes.into_iter().map(move |s| Rope {
+                    family: g.family.clone(),
+                    construction: g.construction.clone(),
+                    size: s.diameter,
+                    diameter: s.diameter_in * INCH,
+                    breaking_strength: s.mbs_lbf * LBF,
+                })
+            })
+            .collect();
+        ropes.sort_by(|a, b| a.diameter.total_cmp(&b.diameter));
+        Ok(Self { ropes })
+    }
+
+    /// The smallest admitted rope whose breaking strength is at least `required` (N);
+    /// `None` when none suffices.
+    pub fn select(&self, required: f64, family: Family) -> Option<&Rope> {
+        self.ropes.iter().find(|r| family.admits(&r.family) && r.breaking_strength >= required)
+    }
+}
+
+/// Required minimum breaking strength for a peak tension and a safety factor.
+pub fn required_breaking_strength(peak_tension: f64, safety_factor: f64) -> f64 {
+    peak_tension.max(0.0) * safety_factor
+}

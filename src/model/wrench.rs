@@ -1,0 +1,80 @@
+//! The contact wrench of the cut on the platform (eqs. 22–25).
+
+use super::cutting::Cutting;
+use super::math::{Vec2, Wrench};
+use super::trajectory::{Tool, ToolPath, Workpiece};
+
+/// Tool speeds along the surface below this (m/s) do not cut.
+pub const MIN_CUTTING_SPEED: f64 = 1e-9;
+
+/// The cut at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Contact {
+    /// The tip is in the material and moving along the surface (SPEC-NOTES 4).
+    pub active: bool,
+    /// Depth of the tip below the surface (m); d_ct on the planned path.
+    pub depth: f64,
+    /// sgn(v_C2): +1 travelling from W1 toward W2, −1 back, 0 when not cutting.
+    pub direction: f64,
+    /// Cutting speed v_t along the surface (m/s).
+    pub speed: f64,
+    /// Cutting force F_c (eq. 21), N.
+    pub force: f64,
+    /// Thrust force F_t (eq. 17), N.
+    pub thrust: f64,
+    /// Cutting power P_c = F_c v_t (eq. 19), W.
+    pub power: f64,
+    /// The vector c of eq. (25); the contact wrench is F_c c.
+    pub c: Wrench,
+}
+
+impl Contact {
+    /// [F_ext, M_ext] = F_c c (eqs. 22–24).
+    pub fn wrench(&self) -> Wrench {
+        self.c * self.force
+    }
+}
+
+/// What the contact needs, precomputed once from the scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContactModel {
+    pub workpiece: Workpiece,
+    pub cutting: Cutting,
+    /// Surface slope φ_w and its unit tangent.
+    slope: f64,
+    tangent: Vec2,
+    /// |r_C2/P| and θ_PC2(0) of the tool (eq. 10).
+    tip_radius: f64,
+    tip_angle0: f64,
+    thrust_ratio: f64,
+}
+
+impl ContactModel {
+    pub fn new(workpiece: Workpiece, cutting: Cutting, tool: &Tool) -> Self {
+        let slope = workpiece.slope();
+        let (tip_radius, tip_angle0) = tool.polar();
+        let thrust_ratio = cutting.thrust_ratio();
+        Self { tangent: Vec2::new(slope.cos(), slope.sin()), workpiece, cutting, slope, tip_radius, tip_angle0, thrust_ratio }
+    }
+
+    /// Contact for the tip moving along `tip` with specific energy `u_t` (J/m³).
+    pub fn contact(&self, tip: &ToolPath, specific_energy: f64) -> Contact {
+        let Some(depth) = self.workpiece.depth_at(&tip.pos) else {
+            return Contact::default();
+        };
+        let along = tip.vel.dot(&self.tangent);
+        let speed = along.abs();
+        if speed < MIN_CUTTING_SPEED {
+            return Contact { depth, ..Contact::default() };
+        }
+        let sgn = along.signum();
+        let force = self.cutting.cutting_force(depth, specific_energy);
+        let k = self.thrust_ratio;
+        let (sw, cw) = self.slope.sin_cos();
+        let (r, th) = (self.tip_radius, self.tip_angle0 + tip.phi);
+        let (sd, cd) = (self.slope - th).sin_cos();
+        // eq. (25)
+        let c = Wrench::new(-sgn * cw - k * sw, -sgn * sw + k * cw, r * k * cd - r * sd * sgn);
+        Contact { active: true, depth, direction: sgn, speed, force, thrust: force * k, power: force * speed, c }
+    }
+}
