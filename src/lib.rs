@@ -7,4 +7,5 @@
 
 #![deny(unsafe_code)]
 
+pub mod fmi2;
 pub mod model;

@@ -1,0 +1,780 @@
+//! One FMU instance: generic FMI state (lifecycle, time, dirty flag, logger) around a pure
+//! [`model::Simulation`]. Everything here is safe Rust; `ffi` turns pointers into calls.
+
+use std::ffi::{CStr, CString};
+
+use super::logger::Logger;
+use super::masks::States;
+use super::types::fmi2Status;
+use super::variables::{Causality, Key, Type, Variability, Variable, WIRES, table};
+use crate::model::cutting::MATERIALS;
+use crate::model::math::{Vec2, Wrench};
+use crate::model::scenario::SpoolAccelerationSpec;
+use crate::model::trajectory::ToolPath;
+use crate::model::wire_rope::{Catalogue, Family, required_breaking_strength};
+use crate::model::{ModelError, Scenario, Simulation, Step};
+
+/// Status and message of a failed call; `ffi` logs it and moves the state machine.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    pub status: fmi2Status,
+    pub message: String,
+}
+
+impl Failure {
+    pub fn error(message: impl Into<String>) -> Self {
+        Self { status: fmi2Status::fmi2Error, message: message.into() }
+    }
+    pub fn discard(message: impl Into<String>) -> Self {
+        Self { status: fmi2Status::fmi2Discard, message: message.into() }
+    }
+}
+
+/// A call's result: the status to return (OK or Warning), or a failure to report.
+pub type Outcome = Result<fmi2Status, Failure>;
+
+/// The one place model errors become FMI statuses. Errors of a step's physics (a pose the
+/// wires cannot hold, a result that overflowed) discard the step; the rest are errors.
+pub fn model_failure(e: &ModelError) -> Failure {
+    match e {
+        ModelError::ZeroLengthWire { .. }
+        | ModelError::Singular { .. }
+        | ModelError::NonFiniteResult { .. }
+        | ModelError::SolverIterationLimit { .. } => Failure::discard(e.to_string()),
+        ModelError::InvalidParameter { .. } | ModelError::NonFiniteInput { .. } | ModelError::TimeNotIncreasing { .. } => {
+            Failure::error(e.to_string())
+        }
+    }
+}
+
+/// Where the tool path comes from (parameter `path.source`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PathSource {
+    Planned = 0,
+    Inputs = 1,
+    Estimated = 2,
+}
+
+/// The inputs as the host set them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    pub tip: ToolPath,
+    pub specific_energy: f64,
+    pub external: Wrench,
+}
+
+/// FMU parameters that are not part of the model's scenario.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FmuParams {
+    pub path_source: PathSource,
+    /// 0: custom; k: MATERIALS[k − 1].
+    pub material: i32,
+    pub stop_on_infeasible: bool,
+}
+
+/// Everything a snapshot (fmi2GetFMUstate) must restore.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Core {
+    pub state: States,
+    pub time: f64,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub scenario: Scenario,
+    pub fmu: FmuParams,
+    pub inputs: Inputs,
+    /// The tip in force after a step, extrapolated from the step's start, until inputs are set.
+    pub extrapolated: Option<ToolPath>,
+    pub history: crate::model::History<WIRES>,
+    /// The FMU asks the master to stop (fmi2Terminated).
+    pub terminate: bool,
+    pub last_successful_time: f64,
+    pub was_feasible: bool,
+    pub was_cutting: bool,
+    pub energy_warned: bool,
+}
+
+impl Core {
+    /// The value of a Real parameter or input; `None` for outputs.
+    pub fn get_real(&self, key: Key) -> Option<f64> {
+        use Key::*;
+        let s = &self.scenario;
+        let rad = f64::to_radians;
+        let i = &self.inputs;
+        Some(match key {
+            AnchorX(k) => s.machine.anchors[k][0],
+            AnchorY(k) => s.machine.anchors[k][1],
+            AttachRadius(k) => s.machine.attachment_radius.get(k),
+            AttachAngle(k) => rad(s.machine.attachment_angles_deg[k]),
+            PlatformMass => s.platform.mass,
+            PlatformInertia => s.platform.inertia,
+            SpoolRadius(k) => s.spools.radius.get(k),
+            SpoolInertia(k) => s.spools.inertia.get(k),
+            SpoolDamping(k) => s.spools.damping.get(k),
+            Gravity => s.machine.gravity,
+            ToolMountRadius => s.tool.mount_radius,
+            ToolMountAngle => rad(s.tool.mount_angle_deg),
+            ToolLength => s.tool.length,
+            ToolAngle => rad(s.tool.angle_deg),
+            W1X => s.workpiece.w1[0],
+            W1Y => s.workpiece.w1[1],
+            W2X => s.workpiece.w2[0],
+            W2Y => s.workpiece.w2[1],
+            CutDepth => s.cut.depth,
+            CutWidth => s.cut.width,
+            CutApproach => s.cut.approach,
+            CutRetract => s.cut.retract,
+            Friction => s.cut.friction,
+            RakeAngle => rad(s.cut.rake_angle_deg),
+            PathStart => s.trajectory.start_time,
+            PathDuration => s.trajectory.duration,
+            PathPhiStart => rad(s.trajectory.phi_start_deg),
+            PathPhiEnd => rad(s.trajectory.phi_end_deg),
+            TensionMin => s.limits.tension_min,
+            TensionMax => s.limits.tension_max,
+            SafetyFactor => s.limits.safety_factor,
+            TipX => i.tip.pos.x,
+            TipY => i.tip.pos.y,
+            TipPhi => i.tip.phi,
+            TipVx => i.tip.vel.x,
+            TipVy => i.tip.vel.y,
+            TipOmega => i.tip.omega,
+            TipAx => i.tip.acc.x,
+            TipAy => i.tip.acc.y,
+            TipAlpha => i.tip.alpha,
+            SpecificEnergy => i.specific_energy,
+            ExtFx => i.external.x,
+            ExtFy => i.external.y,
+            ExtMz => i.external.z,
+            _ => return None,
+        })
+    }
+
+    /// Writes a Real parameter or input; the error names the variable.
+    pub fn assign_real(&mut self, var: &Variable, v: f64) -> Result<(), String> {
+        use Key::*;
+        if !v.is_finite() {
+            return Err(format!("{} = {v} rejected: the value must be finite", var.name));
+        }
+        let deg = f64::to_degrees;
+        let n = WIRES;
+        let s = &mut self.scenario;
+        let i = &mut self.inputs;
+        match var.key {
+            AnchorX(k) => s.machine.anchors[k][0] = v,
+            AnchorY(k) => s.machine.anchors[k][1] = v,
+            AttachRadius(k) => s.machine.attachment_radius.set(k, n, v),
+            AttachAngle(k) => s.machine.attachment_angles_deg[k] = deg(v),
+            PlatformMass => s.platform.mass = v,
+            PlatformInertia => s.platform.inertia = v,
+            SpoolRadius(k) => s.spools.radius.set(k, n, v),
+            SpoolInertia(k) => s.spools.inertia.set(k, n, v),
+            SpoolDamping(k) => s.spools.damping.set(k, n, v),
+            Gravity => s.machine.gravity = v,
+            ToolMountRadius => s.tool.mount_radius = v,
+            ToolMountAngle => s.tool.mount_angle_deg = deg(v),
+            ToolLength => s.tool.length = v,
+            ToolAngle => s.tool.angle_deg = deg(v),
+            W1X => s.workpiece.w1[0] = v,
+            W1Y => s.workpiece.w1[1] = v,
+            W2X => s.workpiece.w2[0] = v,
+            W2Y => s.workpiece.w2[1] = v,
+            CutDepth => s.cut.depth = v,
+            CutWidth => s.cut.width = v,
+            CutApproach => s.cut.approach = v,
+            CutRetract => s.cut.retract = v,
+            Friction => s.cut.friction = v,
+            RakeAngle => s.cut.rake_angle_deg = deg(v),
+            PathStart => s.trajectory.start_time = v,
+            PathDuration => s.trajectory.duration = v,
+            PathPhiStart => s.trajectory.phi_start_deg = deg(v),
+            PathPhiEnd => s.trajectory.phi_end_deg = deg(v),
+            TensionMin => s.limits.tension_min = v,
+            TensionMax => s.limits.tension_max = v,
+            SafetyFactor => s.limits.safety_factor = v,
+            TipX => i.tip.pos.x = v,
+            TipY => i.tip.pos.y = v,
+            TipPhi => i.tip.phi = v,
+            TipVx => i.tip.vel.x = v,
+            TipVy => i.tip.vel.y = v,
+            TipOmega => i.tip.omega = v,
+            TipAx => i.tip.acc.x = v,
+            TipAy => i.tip.acc.y = v,
+            TipAlpha => i.tip.alpha = v,
+            SpecificEnergy => {
+                if v < 0.0 {
+                    return Err(format!("specificEnergy = {v} rejected: it cannot be negative"));
+                }
+                i.specific_energy = v;
+                self.energy_warned = false;
+            }
+            ExtFx => i.external.x = v,
+            ExtFy => i.external.y = v,
+            ExtMz => i.external.z = v,
+            _ => return Err(format!("{} cannot be set", var.name)),
+        }
+        Ok(())
+    }
+
+    pub fn get_integer(&self, key: Key) -> Option<i32> {
+        Some(match key {
+            Key::Material => self.fmu.material,
+            Key::PathSource => self.fmu.path_source as i32,
+            Key::WireFamily => match self.scenario.wire.family {
+                Family::Any => 0,
+                Family::Galvanized => 1,
+                Family::Stainless => 2,
+            },
+            Key::SpoolAccelMethod => match self.scenario.simulation.spool_acceleration {
+                SpoolAccelerationSpec::BackwardDifference => 0,
+                SpoolAccelerationSpec::Analytic => 1,
+            },
+            _ => return None,
+        })
+    }
+
+    pub fn assign_integer(&mut self, var: &Variable, v: i32) -> Result<(), String> {
+        let (lo, hi) = (var.min.unwrap_or(0.0) as i32, var.max.unwrap_or(0.0) as i32);
+        if v < lo || v > hi {
+            return Err(format!("{} = {v} rejected: allowed are {lo} to {hi} ({})", var.name, var.description));
+        }
+        let k = v as usize;
+        match var.key {
+            Key::Material => {
+                self.fmu.material = v;
+                self.scenario.material.name = if k == 0 { "custom".into() } else { MATERIALS[k - 1].key.into() };
+                self.energy_warned = false;
+            }
+            Key::PathSource => {
+                self.fmu.path_source = [PathSource::Planned, PathSource::Inputs, PathSource::Estimated][k];
+                self.extrapolated = None;
+            }
+            Key::WireFamily => self.scenario.wire.family = [Family::Any, Family::Galvanized, Family::Stainless][k],
+            Key::SpoolAccelMethod => {
+                self.scenario.simulation.spool_acceleration =
+                    [SpoolAccelerationSpec::BackwardDifference, SpoolAccelerationSpec::Analytic][k]
+            }
+            _ => return Err(format!("{} cannot be set", var.name)),
+        }
+        Ok(())
+    }
+
+    pub fn get_boolean(&self, key: Key) -> Option<bool> {
+        Some(match key {
+            Key::DullTool => self.scenario.material.dull_tool,
+            Key::StopOnInfeasible => self.fmu.stop_on_infeasible,
+            _ => return None,
+        })
+    }
+
+    pub fn assign_boolean(&mut self, var: &Variable, v: bool) -> Result<(), String> {
+        match var.key {
+            Key::DullTool => self.scenario.material.dull_tool = v,
+            Key::StopOnInfeasible => self.fmu.stop_on_infeasible = v,
+            _ => return Err(format!("{} cannot be set", var.name)),
+        }
+        Ok(())
+    }
+}
+
+/// The Section 3 scenario as the FMU's start values.
+fn start_core() -> Core {
+    let scenario = Scenario::default();
+    let sim = Simulation::<WIRES>::new(scenario.params().expect("the default scenario is valid (tested)"));
+    Core {
+        state: States::INSTANTIATED,
+        time: 0.0,
+        start_time: 0.0,
+        stop_time: None,
+        inputs: Inputs {
+            tip: ToolPath { vel: Vec2::zeros(), acc: Vec2::zeros(), ..sim.planned_tip(scenario.trajectory.start_time) },
+            specific_energy: scenario.specific_energy().expect("default energy is valid"),
+            external: Wrench::zeros(),
+        },
+        scenario,
+        fmu: FmuParams { path_source: PathSource::Planned, material: 1, stop_on_infeasible: false },
+        extrapolated: None,
+        history: Default::default(),
+        terminate: false,
+        last_successful_time: 0.0,
+        was_feasible: true,
+        was_cutting: false,
+        energy_warned: false,
+    }
+}
+
+/// One instance.
+pub struct Instance {
+    pub core: Core,
+    pub log: Logger,
+    pub table: Vec<Variable>,
+    /// Addresses of the FMU states (fmi2GetFMUstate) this instance owns; `ffi` manages them.
+    pub snapshots: Vec<usize>,
+    /// The model for the current parameters; `None` until first needed or after a change.
+    sim: Option<Simulation<WIRES>>,
+    /// Outputs at `core.time`, valid unless `dirty`.
+    current: Option<Step<WIRES>>,
+    dirty: bool,
+    catalogue: Catalogue,
+    rope_names: Vec<CString>,
+    no_rope: CString,
+}
+
+impl Instance {
+    pub fn new(log: Logger) -> Self {
+        let catalogue = Catalogue::builtin();
+        let rope_names = catalogue.ropes.iter().map(|r| CString::new(r.describe()).unwrap_or_default()).collect();
+        Self {
+            core: start_core(),
+            log,
+            table: table(),
+            snapshots: Vec::new(),
+            sim: None,
+            current: None,
+            dirty: true,
+            catalogue,
+            rope_names,
+            no_rope: CString::new("none suffices").unwrap_or_default(),
+        }
+    }
+
+    /// fmi2Reset: start values, time and history; the logger's settings stay.
+    pub fn reset(&mut self) -> Outcome {
+        self.core = start_core();
+        self.sim = None;
+        self.current = None;
+        self.dirty = true;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Outcome {
+        if !start.is_finite() {
+            return Err(Failure::error(format!("fmi2SetupExperiment: startTime {start} is not finite")));
+        }
+        if let Some(stop) = stop {
+            if !(stop >= start) {
+                return Err(Failure::error(format!("fmi2SetupExperiment: stopTime {stop} is before startTime {start}")));
+            }
+        }
+        self.core.start_time = start;
+        self.core.time = start;
+        self.core.last_successful_time = start;
+        self.core.stop_time = stop;
+        self.dirty = true;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Outcome {
+        self.core.state = States::INITIALIZATION_MODE;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Outcome {
+        let status = self.refresh()?;
+        self.core.state = States::STEP_COMPLETE;
+        self.log.event(&format!("initialized at t = {} s", self.core.time));
+        Ok(status)
+    }
+
+    pub fn terminate(&mut self) -> Outcome {
+        self.core.state = States::TERMINATED;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// The row of value reference `vr`, if it has type `ty`.
+    pub fn variable(&self, vr: u32, ty: Type) -> Result<&Variable, Failure> {
+        row(&self.table, vr, ty)
+    }
+
+    /// Recomputes the outputs at `core.time` if anything changed since.
+    pub fn refresh(&mut self) -> Outcome {
+        if self.sim.is_none() {
+            let params = self.core.scenario.params::<WIRES>().map_err(|e| match e {
+                ModelError::InvalidParameter { name, reason } => {
+                    Failure::error(format!("invalid parameter {}: {reason}", fmi_parameter_name(&name)))
+                }
+                e => model_failure(&e),
+            })?;
+            let mut sim = Simulation::new(params);
+            sim.history = self.core.history;
+            self.sim = Some(sim);
+            self.dirty = true;
+        }
+        if !self.dirty {
+            return Ok(fmi2Status::fmi2OK);
+        }
+        let sim = self.sim.as_ref().expect("built above");
+        let c = &self.core;
+        let tip = self.tip_now(sim);
+        let step = sim.evaluate(c.time, &tip, c.inputs.specific_energy, &c.inputs.external).map_err(|e| model_failure(&e))?;
+        self.current = Some(step);
+        self.dirty = false;
+        Ok(self.energy_check())
+    }
+
+    /// The tool path in force at `core.time`.
+    fn tip_now(&self, sim: &Simulation<WIRES>) -> ToolPath {
+        let c = &self.core;
+        match (c.fmu.path_source, c.extrapolated) {
+            (PathSource::Planned, _) => sim.planned_tip(c.time),
+            (_, Some(tip)) => tip,
+            (PathSource::Inputs, None) => c.inputs.tip,
+            (PathSource::Estimated, None) => sim.estimate_tip(c.time, c.inputs.tip.pos, c.inputs.tip.phi),
+        }
+    }
+
+    /// Warns once when the specific energy leaves the chosen material's Table 1 range.
+    fn energy_check(&mut self) -> fmi2Status {
+        let c = &mut self.core;
+        let Some(m) = (c.fmu.material >= 1).then(|| MATERIALS.get(c.fmu.material as usize - 1)).flatten() else {
+            return fmi2Status::fmi2OK;
+        };
+        let u = c.inputs.specific_energy;
+        let inside = u >= m.min_energy * (1.0 - 1e-12) && u <= m.max_energy * (1.0 + 1e-12);
+        if inside || c.energy_warned {
+            return fmi2Status::fmi2OK;
+        }
+        c.energy_warned = true;
+        self.log.log(
+            fmi2Status::fmi2Warning,
+            &format!(
+                "specificEnergy = {} J/mm3 lies outside Table 1's {} to {} J/mm3 for {} (material = {}); the value is used as given",
+                u * 1e-9,
+                m.min_energy * 1e-9,
+                m.max_energy * 1e-9,
+                m.name,
+                c.fmu.material
+            ),
+        );
+        fmi2Status::fmi2Warning
+    }
+
+    /// fmi2DoStep from `tc` over `h`: inputs held, outputs at tc + h.
+    pub fn do_step(&mut self, tc: f64, h: f64) -> Outcome {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Failure::error(format!("fmi2DoStep: communicationStepSize {h} must be a positive finite number")));
+        }
+        let t = self.core.time;
+        if !tc.is_finite() || (tc - t).abs() > 1e-9 * t.abs().max(1.0) {
+            return Err(Failure::error(format!(
+                "fmi2DoStep: currentCommunicationPoint {tc} does not follow the last communication point {t}"
+            )));
+        }
+        let t1 = tc + h;
+        if !(t1 > tc) {
+            return Err(Failure::error(format!("fmi2DoStep: step {h} s is too small to advance from t = {tc} s")));
+        }
+        if let Some(stop) = self.core.stop_time {
+            if t1 > stop + 1e-9 * stop.abs().max(1.0) {
+                return Err(Failure::error(format!("fmi2DoStep: t + h = {t1} s is past the stopTime {stop} s")));
+            }
+        }
+        self.core.time = tc;
+        let mut status = self.refresh().map_err(|f| self.fail_step(f))?;
+        let step0 = self.current.expect("refreshed");
+        let sim = self.sim.as_mut().expect("refreshed");
+        sim.commit(&step0);
+        let tip = match self.core.fmu.path_source {
+            PathSource::Planned => sim.planned_tip(t1),
+            _ => step0.tip.extrapolate(h),
+        };
+        let c = &self.core;
+        let result = sim.evaluate(t1, &tip, c.inputs.specific_energy, &c.inputs.external);
+        let step = match result {
+            Ok(step) => step,
+            Err(e) => {
+                sim.history = self.core.history;
+                return Err(self.fail_step(model_failure(&e)));
+            }
+        };
+        if !step.solution.feasible && self.core.fmu.stop_on_infeasible {
+            sim.history = self.core.history;
+            return Err(self.fail_step(Failure::discard(infeasible_text(&step))));
+        }
+        self.core.history = sim.history;
+        self.core.time = t1;
+        self.core.last_successful_time = t1;
+        self.core.extrapolated = (self.core.fmu.path_source != PathSource::Planned).then_some(tip);
+        self.current = Some(step);
+        self.dirty = false;
+        status = status.max(self.report_changes(&step));
+        Ok(status)
+    }
+
+    /// A step that cannot complete: the last good outputs stay, the FMU asks to stop.
+    fn fail_step(&mut self, mut f: Failure) -> Failure {
+        if f.status == fmi2Status::fmi2Discard {
+            self.core.state = States::STEP_FAILED;
+            self.core.terminate = true;
+            f.message = format!("{}; outputs stay at t = {} s and the FMU asks to terminate", f.message, self.core.last_successful_time);
+        }
+        f
+    }
+
+    /// Logs the cut starting or ending and feasibility being lost or regained.
+    fn report_changes(&mut self, step: &Step<WIRES>) -> fmi2Status {
+        let c = &mut self.core;
+        let mut status = fmi2Status::fmi2OK;
+        if step.contact.active != c.was_cutting {
+            c.was_cutting = step.contact.active;
+            if self.log.events_on() {
+                self.log.event(&format!("t = {} s: cut {}", step.time, if step.contact.active { "starts" } else { "ends" }));
+            }
+        }
+        let feasible = step.solution.feasible;
+        if !feasible {
+            status = fmi2Status::fmi2Warning;
+            if c.was_feasible {
+                self.log.log(fmi2Status::fmi2Warning, &infeasible_text(step));
+            }
+        } else if !c.was_feasible && self.log.events_on() {
+            self.log.event(&format!("t = {} s: tensions feasible again", step.time));
+        }
+        c.was_feasible = feasible;
+        status
+    }
+
+    /// The outputs at the current time (refreshing them if inputs or parameters changed).
+    pub fn outputs(&mut self) -> Result<&Step<WIRES>, Failure> {
+        self.refresh()?;
+        Ok(self.current.as_ref().expect("refreshed"))
+    }
+
+    /// The last computed outputs, if any, without recomputing (for Error and StepFailed).
+    fn last_outputs(&mut self) -> Result<&Step<WIRES>, Failure> {
+        let recompute = matches!(self.core.state, s if s == States::INITIALIZATION_MODE || s == States::STEP_COMPLETE);
+        if recompute || self.current.is_none() {
+            return self.outputs();
+        }
+        Ok(self.current.as_ref().expect("checked"))
+    }
+
+    pub fn get_real(&mut self, vr: u32) -> Result<f64, Failure> {
+        let key = row(&self.table, vr, Type::Real)?.key;
+        use Key::*;
+        if let Some(v) = self.core.get_real(key) {
+            return Ok(v);
+        }
+        let sf = self.core.scenario.limits.safety_factor;
+        let family = self.core.scenario.wire.family;
+        let o = self.last_outputs()?;
+        let sol = &o.solution;
+        Ok(match key {
+            Tension(k) => sol.tensions[k],
+            Torque(k) => o.torques[k],
+            Length(k) => o.lengths[k],
+            LengthRate(k) => o.length_rates[k],
+            SpoolAngle(k) => o.spool_angles[k],
+            SpoolSpeed(k) => o.spool_speeds[k],
+            SpoolAccel(k) => o.spool_accels[k],
+            PlatformX => o.motion.pose.x,
+            PlatformY => o.motion.pose.y,
+            PlatformPhi => o.motion.pose.z,
+            PlatformVx => o.motion.twist.x,
+            PlatformVy => o.motion.twist.y,
+            PlatformOmega => o.motion.twist.z,
+            ToolX => o.tip.pos.x,
+            ToolY => o.tip.pos.y,
+            CutForce => o.contact.force,
+            CutThrust => o.contact.thrust,
+            CutPower => o.contact.power,
+            CutSpeed => o.contact.speed,
+            WrenchFx => o.required.x,
+            WrenchFy => o.required.y,
+            WrenchMz => o.required.z,
+            Margin => sol.margin,
+            Violation => sol.violation,
+            Lambda => sol.lambda[0],
+            LambdaMin => sol.interval.map_or(0.0, |i| i.0),
+            LambdaMax => sol.interval.map_or(0.0, |i| i.1),
+            Peak => o.peak.tension,
+            PeakTime => o.peak.time,
+            RequiredStrength => required_breaking_strength(o.peak.tension, sf),
+            RecommendedDiameter | RecommendedStrength => {
+                let need = required_breaking_strength(o.peak.tension, sf);
+                match self.catalogue.select(need, family) {
+                    Some(r) if key == RecommendedDiameter => r.diameter,
+                    Some(r) => r.breaking_strength,
+                    None => 0.0,
+                }
+            }
+            _ => return Err(Failure::error(format!("{key:?} is not a Real variable"))),
+        })
+    }
+
+    pub fn set_real(&mut self, vr: u32, v: f64) -> Result<(), Failure> {
+        let var = row(&self.table, vr, Type::Real)?;
+        check_settable(self.core.state, var)?;
+        self.core.assign_real(var, v).map_err(Failure::error)?;
+        let input = var.causality == Causality::Input;
+        self.changed(input);
+        Ok(())
+    }
+
+    /// After a set: inputs end an extrapolation; parameters rebuild the model.
+    fn changed(&mut self, input: bool) {
+        if input {
+            self.core.extrapolated = None;
+        } else {
+            self.sim = None;
+        }
+        self.dirty = true;
+    }
+
+    pub fn get_integer(&mut self, vr: u32) -> Result<i32, Failure> {
+        let key = row(&self.table, vr, Type::Integer)?.key;
+        if let Some(v) = self.core.get_integer(key) {
+            return Ok(v);
+        }
+        Ok(match key {
+            Key::BindingWire => self.last_outputs()?.solution.binding_wire as i32 + 1,
+            Key::PeakWire => self.last_outputs()?.peak.wire as i32 + 1,
+            _ => return Err(Failure::error(format!("{key:?} is not an Integer variable"))),
+        })
+    }
+
+    pub fn set_integer(&mut self, vr: u32, v: i32) -> Result<(), Failure> {
+        let var = row(&self.table, vr, Type::Integer)?;
+        check_settable(self.core.state, var)?;
+        self.core.assign_integer(var, v).map_err(Failure::error)?;
+        let input = var.causality == Causality::Input;
+        self.changed(input);
+        Ok(())
+    }
+
+    pub fn get_boolean(&mut self, vr: u32) -> Result<bool, Failure> {
+        let key = row(&self.table, vr, Type::Boolean)?.key;
+        if let Some(v) = self.core.get_boolean(key) {
+            return Ok(v);
+        }
+        Ok(match key {
+            Key::CutActive => self.last_outputs()?.contact.active,
+            Key::Feasible => self.last_outputs()?.solution.feasible,
+            _ => return Err(Failure::error(format!("{key:?} is not a Boolean variable"))),
+        })
+    }
+
+    pub fn set_boolean(&mut self, vr: u32, v: bool) -> Result<(), Failure> {
+        let var = row(&self.table, vr, Type::Boolean)?;
+        check_settable(self.core.state, var)?;
+        self.core.assign_boolean(var, v).map_err(Failure::error)?;
+        let input = var.causality == Causality::Input;
+        self.changed(input);
+        Ok(())
+    }
+
+    /// The string stays valid until the next call on this instance.
+    pub fn get_string(&mut self, vr: u32) -> Result<&CStr, Failure> {
+        let key = row(&self.table, vr, Type::String)?.key;
+        match key {
+            Key::RecommendedWire => {
+                let sf = self.core.scenario.limits.safety_factor;
+                let family = self.core.scenario.wire.family;
+                let need = required_breaking_strength(self.last_outputs()?.peak.tension, sf);
+                let index = self.catalogue.select(need, family).map(|r| self.catalogue.ropes.iter().position(|x| std::ptr::eq(x, r)));
+                Ok(match index.flatten() {
+                    Some(i) => &self.rope_names[i],
+                    None => &self.no_rope,
+                })
+            }
+            _ => Err(Failure::error(format!("{key:?} is not a String variable"))),
+        }
+    }
+
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
+    pub fn last_successful_time(&self) -> f64 {
+        self.core.last_successful_time
+    }
+
+    /// fmi2GetBooleanStatus(fmi2Terminated).
+    pub fn wants_to_terminate(&self) -> bool {
+        self.core.terminate
+    }
+
+    /// Restores a snapshot; the outputs are recomputed from it on demand.
+    pub fn restore(&mut self, core: Core) {
+        self.core = core;
+        self.sim = None;
+        self.current = None;
+        self.dirty = true;
+    }
+
+}
+
+/// The row of value reference `vr`, if it has type `ty`.
+fn row(table: &[Variable], vr: u32, ty: Type) -> Result<&Variable, Failure> {
+    match table.get(vr as usize) {
+        Some(v) if v.ty == ty => Ok(v),
+        Some(v) => Err(Failure::error(format!("value reference {vr} is {} ({}), not {}", v.name, v.ty.xml(), ty.xml()))),
+        None => Err(Failure::error(format!("unknown {} value reference {vr}", ty.xml()))),
+    }
+}
+
+/// May `var` be set in `state` (FMI 2.0 §4.2.4)? Inputs always (where setting is allowed at
+/// all), parameters before initialization ends, tunable parameters also between steps.
+fn check_settable(state: States, var: &Variable) -> Result<(), Failure> {
+    let ok = match var.causality {
+        Causality::Output => false,
+        Causality::Input => true,
+        Causality::Parameter => {
+            state == States::INSTANTIATED || state == States::INITIALIZATION_MODE || var.variability == Variability::Tunable
+        }
+    };
+    if ok {
+        return Ok(());
+    }
+    let what = if var.causality == Causality::Output { "an output" } else { "a fixed parameter" };
+    Err(Failure::error(format!("{} is {what} and cannot be set in state {}", var.name, state.name())))
+}
+
+/// "t = … s: no tensions within [τ_min, τ_max] balance the wrench; wire k …".
+fn infeasible_text(step: &Step<WIRES>) -> String {
+    let s = &step.solution;
+    let k = s.binding_wire;
+    format!(
+        "t = {} s: no wire tensions within the bounds balance the wrench (path outside what the wires can do); closest tensions leave wire {} at {:.3} N, {:.3} N beyond its bound",
+        step.time,
+        k + 1,
+        s.tensions[k],
+        s.violation
+    )
+}
+
+
+/// The FMI name of a scenario field path, e.g. `spools.radius[2]` → `spool[2].radius`.
+pub fn fmi_parameter_name(path: &str) -> String {
+    let (head, i, tail) = match path.split_once('[') {
+        Some((h, rest)) => {
+            let (n, t) = rest.split_once(']').unwrap_or((rest, ""));
+            (h, n, t)
+        }
+        None => (path, "", ""),
+    };
+    match head {
+        "machine.anchors" => format!("anchor[{i}]{tail}"),
+        "machine.attachment_radius" => format!("attachment[{i}].radius"),
+        "machine.attachment_angles_deg" => format!("attachment[{i}].angle"),
+        "machine.gravity" => "gravity".into(),
+        "spools.radius" | "spools.inertia" | "spools.damping" => format!("spool[{i}].{}", &head["spools.".len()..]),
+        "tool.mount_radius" => "tool.mountRadius".into(),
+        "tool.mount_angle_deg" => "tool.mountAngle".into(),
+        "tool.angle_deg" => "tool.angle".into(),
+        "workpiece.w1" | "workpiece.w2" => {
+            let w = if head.ends_with('1') { "W1" } else { "W2" };
+            match i {
+                "0" => format!("workpiece.{w}.x"),
+                "1" => format!("workpiece.{w}.y"),
+                _ => format!("workpiece.{w}"),
+            }
+        }
+        "cut.rake_angle_deg" => "cut.rakeAngle".into(),
+        "trajectory.start_time" => "path.startTime".into(),
+        "trajectory.duration" => "path.duration".into(),
+        "trajectory.phi_start_deg" => "path.phiStart".into(),
+        "trajectory.phi_end_deg" => "path.phiEnd".into(),
+        "limits.tension_min" => "tension.min".into(),
+        "limits.tension_max" => "tension.max".into(),
+        "limits.safety_factor" => "wire.safetyFactor".into(),
+        "material.specific_energy" => "specificEnergy".into(),
+        _ => path.into(),
+    }
+}
