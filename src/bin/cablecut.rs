@@ -1,1 +1,310 @@
-fn main(){}
+//! `cablecut simulate`: runs a scenario (by default the paper's Section 3) along its planned
+//! tool path and writes the time series, a JSON summary and the plots of Figures 6 and 7.
+//!
+//! Exit codes: 0 success, 1 the model failed at some time (or an output could not be
+//! written), 2 the command line or the scenario is invalid.
+
+#[path = "cablecut/plots.rs"]
+mod plots;
+#[path = "cablecut/record.rs"]
+mod record;
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use cablecut::model::cutting;
+use cablecut::model::math::{Vec2, Wrench, unit};
+use cablecut::model::scenario::EnergySpec;
+use cablecut::model::{Scenario, Simulation};
+use clap::{Args, Parser, Subcommand};
+
+use record::{Geometry, Run, Sample, Summary};
+
+/// Planar wire-actuated parallel manipulator machining an oblique cut (Agahi & Notash).
+#[derive(Parser, Debug)]
+#[command(name = "cablecut", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Simulate a scenario; write timeseries.csv, summary.json and the SVG figures.
+    Simulate(SimulateArgs),
+}
+
+#[derive(Args, Debug)]
+struct SimulateArgs {
+    /// Scenario TOML file; without it the paper's Section 3 runs.
+    #[arg(long, value_name = "FILE")]
+    scenario: Option<PathBuf>,
+    /// Output directory (created if missing).
+    #[arg(long, value_name = "DIR", default_value = "out")]
+    out: PathBuf,
+    /// Time step Δt (s); overrides simulation.dt.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    dt: Option<f64>,
+}
+
+/// A failure, as a message and its exit code.
+#[derive(Debug)]
+enum Failure {
+    /// Bad scenario or arguments: exit 2.
+    Input(String),
+    /// The model or the output failed: exit 1.
+    Run(String),
+}
+
+/// Tolerance for including `end_time` as the last sample (s).
+const END_TOLERANCE: f64 = 1e-9;
+
+/// The figures written, in order.
+const FIGURES: [&str; 5] =
+    ["fig6a_tool_tip.svg", "fig6b_platform.svg", "fig6c_configuration.svg", "fig7a_tensions.svg", "fig7b_torques.svg"];
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Simulate(args) => simulate(&args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Input(msg)) => {
+            eprintln!("error: {msg}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Run(msg)) => {
+            eprintln!("error: {msg}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
+    let scenario = load(args)?;
+    if let Some(w) = energy_warning(&scenario) {
+        eprintln!("warning: {w}");
+    }
+    let run = match scenario.wires() {
+        4 => run::<4>(&scenario)?,
+        5 => run::<5>(&scenario)?,
+        6 => run::<6>(&scenario)?,
+        7 => run::<7>(&scenario)?,
+        8 => run::<8>(&scenario)?,
+        n => {
+            return Err(Failure::Input(format!(
+                "invalid parameter machine.anchors: this program runs 4 to 8 wires, the scenario has {n}"
+            )));
+        }
+    };
+    let written = write_outputs(&run, &args.out)?;
+    print_summary(&run, &Summary::new(&run), &written, args.scenario.is_none());
+    Ok(())
+}
+
+/// The scenario file (or the paper's), with `--dt` applied, validated.
+fn load(args: &SimulateArgs) -> Result<Scenario, Failure> {
+    let mut scenario = match &args.scenario {
+        None => Scenario::default(),
+        Some(path) => {
+            let text = fs::read_to_string(path)
+                .map_err(|e| Failure::Input(format!("cannot read scenario {}: {e}", path.display())))?;
+            Scenario::from_toml(&text).map_err(|e| Failure::Input(format!("scenario {}: {e}", path.display())))?
+        }
+    };
+    if let Some(dt) = args.dt {
+        scenario.simulation.dt = dt;
+    }
+    scenario.validate().map_err(|e| {
+        let from = if args.dt.is_some() { " (simulation.dt from --dt)" } else { "" };
+        Failure::Input(format!("{e}{from}"))
+    })?;
+    Ok(scenario)
+}
+
+/// A warning when a custom specific energy lies outside Table 1's range for the named material.
+fn energy_warning(s: &Scenario) -> Option<String> {
+    let EnergySpec::Value(v) = s.material.specific_energy else { return None };
+    let m = cutting::material(&s.material.name)?;
+    let (lo, hi) = (m.min_energy / 1e9, m.max_energy / 1e9);
+    (v < lo || v > hi).then(|| {
+        format!(
+            "material.specific_energy = {v} J/mm³ lies outside Table 1's range for {} ({lo}–{hi} J/mm³)",
+            m.name.to_lowercase()
+        )
+    })
+}
+
+/// Sample times 0, Δt, 2Δt, … up to `end` (included when within [`END_TOLERANCE`]).
+fn sample_times(dt: f64, end: f64) -> impl Iterator<Item = f64> {
+    let count = ((end + END_TOLERANCE) / dt).floor() as u64 + 1;
+    (0..count).map(move |k| k as f64 * dt)
+}
+
+/// Runs the planned path with `N` wires.
+fn run<const N: usize>(scenario: &Scenario) -> Result<Run, Failure> {
+    let input = |e: cablecut::model::ModelError| Failure::Input(e.to_string());
+    let params = scenario.params::<N>().map_err(input)?;
+    let u_t = scenario.specific_energy().map_err(input)?;
+    let wp = &params.contact.workpiece;
+    let pts = wp.points();
+    let xy = |v: Vec2| [v.x, v.y];
+    let tool = &params.tool;
+    let geometry = Geometry {
+        anchors: params.machine.anchors.iter().map(|a| xy(*a)).collect(),
+        attachments: (0..N).map(|i| xy(params.machine.attachment(i, 0.0))).collect(),
+        tool_mount: xy(unit(tool.mount_angle) * tool.mount_radius),
+        tool_tip: xy(tool.tip_offset()),
+        w: [xy(wp.w1), xy(wp.w2), xy(pts.w3), xy(pts.w4), xy(pts.w5), xy(pts.w6)],
+    };
+    let cutting = &params.contact.cutting;
+    let cut_force = cutting.cutting_force(wp.depth, u_t);
+    let thrust_force = cut_force * cutting.thrust_ratio();
+    let (safety_factor, family, limits) = (params.safety_factor, params.family, params.limits);
+    let mut sim = Simulation::new(params);
+    let mut samples = Vec::new();
+    let mut peak = (f64::NEG_INFINITY, 0, 0.0);
+    for t in sample_times(scenario.simulation.dt, scenario.simulation.end_time) {
+        let tip = sim.planned_tip(t);
+        let step = sim.evaluate(t, &tip, u_t, &Wrench::zeros()).map_err(|e| Failure::Run(e.to_string()))?;
+        samples.push(Sample::from_step(&step));
+        peak = (step.peak.tension, step.peak.wire, step.peak.time);
+        sim.commit(&step);
+    }
+    Ok(Run {
+        wires: N,
+        dt: scenario.simulation.dt,
+        samples,
+        geometry,
+        peak,
+        safety_factor,
+        family,
+        tension_limits: (limits.min, limits.max),
+        material: scenario.material.name.clone(),
+        specific_energy: u_t,
+        dull_tool: scenario.material.dull_tool,
+        cut_force,
+        thrust_force,
+    })
+}
+
+/// Writes the CSV, the summary and the figures into `dir`; returns the paths written.
+fn write_outputs(run: &Run, dir: &Path) -> Result<Vec<PathBuf>, Failure> {
+    let io = |what: &Path, e: &dyn std::fmt::Display| Failure::Run(format!("cannot write {}: {e}", what.display()));
+    fs::create_dir_all(dir).map_err(|e| io(dir, &e))?;
+    let mut written = Vec::new();
+    let csv = dir.join("timeseries.csv");
+    fs::write(&csv, record::csv(run)).map_err(|e| io(&csv, &e))?;
+    written.push(csv);
+    let json = dir.join("summary.json");
+    let text = serde_json::to_string_pretty(&Summary::new(run)).map_err(|e| io(&json, &e))?;
+    fs::write(&json, text + "\n").map_err(|e| io(&json, &e))?;
+    written.push(json);
+    let draw: [plots::Figure; 5] =
+        [plots::tool_tip, plots::platform, plots::configuration, plots::tensions, plots::torques];
+    for (name, f) in FIGURES.iter().zip(draw) {
+        let path = dir.join(name);
+        f(run, &path).map_err(|e| io(&path, &e))?;
+        written.push(path);
+    }
+    Ok(written)
+}
+
+/// `v` with `d` decimals, without a minus sign on a rounded zero.
+fn fixed(v: f64, d: usize) -> String {
+    let s = format!("{v:.d$}");
+    if s.bytes().all(|c| matches!(c, b'-' | b'0' | b'.')) { s.trim_start_matches('-').to_string() } else { s }
+}
+
+/// A time in s for people: at most 6 decimals, trailing zeros dropped.
+fn secs(t: f64) -> String {
+    let s = fixed(t, 6);
+    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
+}
+
+/// The human summary on stdout.
+/// `paper`: this is the paper's scenario, so its reported values are quoted for comparison.
+fn print_summary(run: &Run, s: &Summary, written: &[PathBuf], paper: bool) {
+    let intervals = record::cut_intervals(&run.samples).len();
+    println!(
+        "cablecut: {} wires, {} sample{}, t = {} … {} s, Δt = {} s",
+        s.wires,
+        s.samples,
+        if s.samples == 1 { "" } else { "s" },
+        secs(s.start_time_s),
+        secs(s.end_time_s),
+        s.dt_s
+    );
+    println!(
+        "cut:      {} at u_t = {} J/mm³{}: F_c = {} N, F_t = {} N",
+        s.material,
+        s.specific_energy_j_per_mm3,
+        if s.dull_tool { " × 1.25 (dull tool)" } else { "" },
+        fixed(s.cut_force_n, 1),
+        fixed(s.thrust_force_n, 1)
+    );
+    match (s.cut_start_s, s.cut_end_s) {
+        (Some(a), Some(b)) => println!(
+            "          machining from t = {} s to {} s ({} samples{}), peak cut power {} W",
+            secs(a),
+            secs(b),
+            s.cut_samples,
+            if intervals == 1 { String::new() } else { format!(" in {intervals} intervals") },
+            fixed(s.max_cut_power_w, 1)
+        ),
+        _ => println!("          the tool never cuts on this path"),
+    }
+    println!(
+        "tension:  peak {} N in wire {} at t = {} s (lowest {} N)",
+        fixed(s.max_tension_n, 1),
+        s.max_tension_wire,
+        secs(s.max_tension_time_s),
+        fixed(s.min_tension_n, 3)
+    );
+    println!(
+        "torque:   peak |T| {} N·m in wire {} at t = {} s",
+        fixed(s.max_motor_torque_nm, 2),
+        s.max_motor_torque_wire,
+        secs(s.max_motor_torque_time_s)
+    );
+    if s.all_feasible {
+        println!(
+            "limits:   feasible at every sample within [{}, {}] N; min margin {} N (wire {} at t = {} s)",
+            s.tension_min_n,
+            s.tension_max_n,
+            fixed(s.min_margin_n, 3),
+            s.min_margin_wire,
+            secs(s.min_margin_time_s)
+        );
+    } else {
+        println!(
+            "limits:   INFEASIBLE at {} of {} samples (first at t = {} s): no tensions within [{}, {}] N balance the wrench there; largest bound violation {} N",
+            s.infeasible_samples,
+            s.samples,
+            s.first_infeasible_s.map_or("?".into(), secs),
+            s.tension_min_n,
+            s.tension_max_n,
+            fixed(s.max_violation_n, 3)
+        );
+    }
+    println!(
+        "wire:     required breaking strength {} N (peak × safety factor {}){}",
+        fixed(s.required_breaking_strength_n, 1),
+        s.safety_factor,
+        if s.all_feasible { "" } else { ", from the least-violation tensions" }
+    );
+    match (&s.recommended_wire, &s.recommended_wire_message) {
+        (Some(r), _) => println!("          recommended rope: {}", r.description),
+        (None, Some(m)) => println!("          recommended rope: {m}"),
+        (None, None) => {}
+    }
+    if paper {
+        println!("paper:    peak ≈ 2·10⁴ N, machining 3.06–6.94 s; 3/8 in rope (64.1 kN) for the rounded 6·10⁴ N");
+    }
+    println!("wrote:");
+    for p in written {
+        println!("  {}", p.display());
+    }
+}

@@ -48,7 +48,8 @@ pub enum Family {
 }
 
 impl Family {
-    fn admits(self, family: &str) -> bool {
+    /// Whether ropes of the catalogue family `family` may be picked.
+    pub fn admits(self, family: &str) -> bool {
         match self {
             Family::Any => true,
             Family::Galvanized => family == "galvanized",

@@ -1,0 +1,175 @@
+//! The committed modelDescription.xml is what the variable table generates, and it follows
+//! the schema's rules that validators check (FMI-CHECKLIST items 5–13).
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use cablecut::fmi2::variables::{Causality, table};
+use quick_xml::Reader;
+use quick_xml::events::Event;
+
+fn committed() -> String {
+    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription/modelDescription.xml"))
+        .expect("modelDescription/modelDescription.xml is committed")
+}
+
+#[test]
+fn committed_copy_is_current() {
+    let generated = fmu::model_description();
+    assert!(
+        committed() == generated,
+        "modelDescription/modelDescription.xml differs from the variable table: run `cargo run -p fmu -- --bless`"
+    );
+}
+
+#[test]
+fn guid_is_derived_from_content_and_compiled_in() {
+    let guid = fmu::content_guid();
+    assert_eq!(fmu::compiled_guid(), guid, "rebuild after --bless so build.rs compiles the new GUID in");
+    assert!(committed().contains(&format!("guid=\"{guid}\"")));
+    assert_eq!(guid.len(), 38);
+    // Any change to the content changes the GUID: the placeholder text itself is hashed.
+    assert_ne!(guid, "{00000000-0000-0000-0000-000000000000}");
+}
+
+/// (element path, attributes) of every element, in document order.
+fn walk(xml: &str) -> Vec<(String, BTreeMap<String, String>)> {
+    let mut r = Reader::from_str(xml);
+    let mut path: Vec<String> = Vec::new();
+    let mut out = Vec::new();
+    loop {
+        let ev = r.read_event().expect("well-formed XML");
+        let (e, closes) = match &ev {
+            Event::Start(e) => (Some(e.clone()), false),
+            Event::Empty(e) => (Some(e.clone()), true),
+            Event::End(_) => {
+                path.pop();
+                continue;
+            }
+            Event::Eof => break,
+            _ => continue,
+        };
+        let e = e.unwrap();
+        let name = String::from_utf8(e.name().as_ref().to_vec()).unwrap();
+        let attrs = e
+            .attributes()
+            .map(|a| {
+                let a = a.unwrap();
+                (String::from_utf8(a.key.as_ref().to_vec()).unwrap(), a.unescape_value().unwrap().into_owned())
+            })
+            .collect();
+        path.push(name);
+        out.push((path.join("/"), attrs));
+        if closes {
+            path.pop();
+        }
+    }
+    out
+}
+
+#[test]
+fn schema_order_units_and_structure() {
+    let xml = committed();
+    let els = walk(&xml);
+    let root = &els[0];
+    assert_eq!(root.0, "fmiModelDescription");
+    assert_eq!(root.1["fmiVersion"], "2.0");
+    assert_eq!(root.1["variableNamingConvention"], "structured");
+
+    // Top-level children in the xs:sequence order, none empty.
+    let order = ["CoSimulation", "UnitDefinitions", "LogCategories", "DefaultExperiment", "ModelVariables", "ModelStructure"];
+    let top: Vec<&str> = els.iter().filter_map(|(p, _)| p.strip_prefix("fmiModelDescription/")).filter(|p| !p.contains('/')).collect();
+    assert_eq!(top, order);
+    let cs = &els.iter().find(|(p, _)| p.ends_with("/CoSimulation")).unwrap().1;
+    for (k, v) in [
+        ("modelIdentifier", "CableCut"),
+        ("canHandleVariableCommunicationStepSize", "true"),
+        ("canNotUseMemoryManagementFunctions", "true"),
+        ("canGetAndSetFMUstate", "true"),
+        ("canSerializeFMUstate", "true"),
+        ("canBeInstantiatedOnlyOncePerProcess", "false"),
+        ("canInterpolateInputs", "false"),
+        ("providesDirectionalDerivative", "false"),
+        ("needsExecutionTool", "false"),
+    ] {
+        assert_eq!(cs[k], v, "CoSimulation {k}");
+    }
+    let de = &els.iter().find(|(p, _)| p.ends_with("/DefaultExperiment")).unwrap().1;
+    assert_eq!((de["startTime"].as_str(), de["stopTime"].as_str(), de["stepSize"].as_str()), ("0", "10", "0.01"));
+
+    // Every unit and display unit used is defined.
+    let mut units = BTreeSet::new();
+    let mut displays = BTreeSet::new();
+    let mut current = String::new();
+    for (p, a) in &els {
+        if p.ends_with("UnitDefinitions/Unit") {
+            current = a["name"].clone();
+            units.insert(current.clone());
+        }
+        if p.ends_with("UnitDefinitions/Unit/DisplayUnit") {
+            displays.insert((current.clone(), a["name"].clone()));
+        }
+    }
+    assert!(units.contains("s"), "even s is defined");
+    let vars: Vec<&(String, BTreeMap<String, String>)> = els.iter().filter(|(p, _)| p.ends_with("ModelVariables/ScalarVariable")).collect();
+    let types: Vec<&(String, BTreeMap<String, String>)> =
+        els.iter().filter(|(p, _)| p.contains("ModelVariables/ScalarVariable/")).collect();
+    assert_eq!(vars.len(), types.len());
+    let t = table();
+    assert_eq!(vars.len(), t.len());
+    let mut names = BTreeSet::new();
+    let mut vrs = BTreeSet::new();
+    for ((_, sv), (tp, ty)) in vars.iter().zip(&types) {
+        assert!(names.insert(sv["name"].clone()), "duplicate name {}", sv["name"]);
+        let base = tp.rsplit('/').next().unwrap().to_owned();
+        assert!(vrs.insert((base.clone(), sv["valueReference"].clone())), "duplicate VR");
+        if let Some(u) = ty.get("unit") {
+            assert!(units.contains(u), "{}: unit {u} undefined", sv["name"]);
+            if let Some(d) = ty.get("displayUnit") {
+                assert!(displays.contains(&(u.clone(), d.clone())), "{}: display unit {d} undefined for {u}", sv["name"]);
+            }
+        }
+        match sv["causality"].as_str() {
+            "input" => {
+                assert!(!sv.contains_key("initial"), "inputs carry no initial attribute");
+                assert!(ty.contains_key("start"), "inputs need a start value");
+                assert_eq!(base, "Real");
+                assert_eq!(sv["variability"], "continuous");
+            }
+            "parameter" => {
+                assert!(ty.contains_key("start"));
+                assert!(["fixed", "tunable"].contains(&sv["variability"].as_str()));
+            }
+            "output" => {
+                assert_eq!(sv["initial"], "calculated");
+                assert!(!ty.contains_key("start"), "calculated forbids start");
+                if base != "Real" {
+                    assert_eq!(sv["variability"], "discrete", "only Real may be continuous");
+                }
+            }
+            c => panic!("unexpected causality {c}"),
+        }
+    }
+    // ModelStructure lists exactly the outputs, in index order, with input dependencies.
+    let outputs: Vec<String> = t.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| (i + 1).to_string()).collect();
+    let inputs: BTreeSet<String> = t.iter().enumerate().filter(|(_, v)| v.causality == Causality::Input).map(|(i, _)| (i + 1).to_string()).collect();
+    for list in ["Outputs", "InitialUnknowns"] {
+        let unknowns: Vec<&BTreeMap<String, String>> = els.iter().filter(|(p, _)| p.ends_with(&format!("ModelStructure/{list}/Unknown"))).map(|(_, a)| a).collect();
+        let idx: Vec<String> = unknowns.iter().map(|a| a["index"].clone()).collect();
+        assert_eq!(idx, outputs, "{list}");
+        if list == "Outputs" {
+            for a in unknowns {
+                let deps = &a["dependencies"];
+                assert!(!deps.is_empty());
+                assert!(deps.split(' ').all(|d| inputs.contains(d)), "dependencies are inputs");
+            }
+        }
+    }
+    // The tensions are direct feedthrough of every tool-path input and the specific energy.
+    let tension = t.iter().position(|v| v.name == "wire[1].tension").unwrap() + 1;
+    let deps = &els
+        .iter()
+        .find(|(p, a)| p.ends_with("Outputs/Unknown") && a["index"] == tension.to_string())
+        .unwrap()
+        .1["dependencies"];
+    assert_eq!(deps.split(' ').count(), inputs.len());
+}

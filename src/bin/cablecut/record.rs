@@ -1,0 +1,353 @@
+//! What a run records: one [`Sample`] per time step, the machine geometry needed to draw
+//! it, the CSV time series and the JSON summary.
+
+use std::fmt::Write as _;
+
+use cablecut::model::Step;
+use cablecut::model::wire_rope::{self, Catalogue, Family};
+use serde::Serialize;
+
+/// One sample, with per-wire quantities as vectors (wire i at index i − 1).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    pub time: f64,
+    /// Tool tip C_2 (m).
+    pub tip: [f64; 2],
+    /// Platform pose x, y (m), φ (rad).
+    pub platform: [f64; 3],
+    pub lengths: Vec<f64>,
+    pub length_rates: Vec<f64>,
+    pub tensions: Vec<f64>,
+    pub torques: Vec<f64>,
+    pub spool_angles: Vec<f64>,
+    pub spool_speeds: Vec<f64>,
+    pub cut_active: bool,
+    /// F_c, F_t (N) and P_c (W).
+    pub cut_force: f64,
+    pub thrust: f64,
+    pub power: f64,
+    pub feasible: bool,
+    pub margin: f64,
+    /// 0-based.
+    pub binding_wire: usize,
+    pub violation: f64,
+}
+
+impl Sample {
+    pub fn from_step<const N: usize>(s: &Step<N>) -> Self {
+        let v = |x: &cablecut::model::math::PerWire<N>| x.iter().copied().collect::<Vec<f64>>();
+        Self {
+            time: s.time,
+            tip: [s.tip.pos.x, s.tip.pos.y],
+            platform: [s.motion.pose.x, s.motion.pose.y, s.motion.pose.z],
+            lengths: v(&s.lengths),
+            length_rates: v(&s.length_rates),
+            tensions: v(&s.solution.tensions),
+            torques: v(&s.torques),
+            spool_angles: v(&s.spool_angles),
+            spool_speeds: v(&s.spool_speeds),
+            cut_active: s.contact.active,
+            cut_force: s.contact.force,
+            thrust: s.contact.thrust,
+            power: s.contact.power,
+            feasible: s.solution.feasible,
+            margin: s.solution.margin,
+            binding_wire: s.solution.binding_wire,
+            violation: s.solution.violation,
+        }
+    }
+}
+
+/// Rotates `v` by `phi` (rad).
+pub fn rotate(v: [f64; 2], phi: f64) -> [f64; 2] {
+    let (s, c) = phi.sin_cos();
+    [c * v[0] - s * v[1], s * v[0] + c * v[1]]
+}
+
+/// The machine and workpiece, for drawing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Geometry {
+    /// Anchors a_i (m).
+    pub anchors: Vec<[f64; 2]>,
+    /// r_Bi/P in the platform frame (m).
+    pub attachments: Vec<[f64; 2]>,
+    /// r_C1/P and r_C2/P in the platform frame (m).
+    pub tool_mount: [f64; 2],
+    pub tool_tip: [f64; 2],
+    /// W1…W6 (m).
+    pub w: [[f64; 2]; 6],
+}
+
+impl Geometry {
+    /// B_i in the base frame at platform pose `p`.
+    pub fn attachment_points(&self, p: &[f64; 3]) -> Vec<[f64; 2]> {
+        self.attachments.iter().map(|b| offset(p, *b)).collect()
+    }
+
+    /// The platform outline: the attachment points ordered by their angle on the platform.
+    pub fn outline(&self, p: &[f64; 3]) -> Vec<[f64; 2]> {
+        let mut order: Vec<usize> = (0..self.attachments.len()).collect();
+        let angle = |i: usize| self.attachments[i][1].atan2(self.attachments[i][0]);
+        order.sort_by(|&a, &b| angle(a).total_cmp(&angle(b)));
+        let pts = self.attachment_points(p);
+        order.into_iter().map(|i| pts[i]).collect()
+    }
+
+    /// Tool mount C_1 and tip C_2 in the base frame at pose `p`.
+    pub fn tool(&self, p: &[f64; 3]) -> ([f64; 2], [f64; 2]) {
+        (offset(p, self.tool_mount), offset(p, self.tool_tip))
+    }
+}
+
+fn offset(p: &[f64; 3], v: [f64; 2]) -> [f64; 2] {
+    let r = rotate(v, p[2]);
+    [p[0] + r[0], p[1] + r[1]]
+}
+
+/// A finished run and what it was run with.
+#[derive(Clone, Debug)]
+pub struct Run {
+    pub wires: usize,
+    pub dt: f64,
+    pub samples: Vec<Sample>,
+    pub geometry: Geometry,
+    /// The model's running peak at the last sample: tension (N), wire (0-based), time (s).
+    pub peak: (f64, usize, f64),
+    pub safety_factor: f64,
+    pub family: Family,
+    pub tension_limits: (f64, f64),
+    pub material: String,
+    /// u_t before the dull-tool factor (J/m³).
+    pub specific_energy: f64,
+    pub dull_tool: bool,
+    /// F_c and F_t at the planned depth of cut (eqs. 17, 21), N.
+    pub cut_force: f64,
+    pub thrust_force: f64,
+}
+
+/// The CSV header: names with units.
+pub fn csv_header(n: usize) -> String {
+    let mut cols: Vec<String> =
+        ["time_s", "tip_x_m", "tip_y_m", "platform_x_m", "platform_y_m", "platform_phi_rad"].map(String::from).to_vec();
+    for (name, unit) in [
+        ("length", "m"),
+        ("length_rate", "m_per_s"),
+        ("tension", "n"),
+        ("torque", "nm"),
+        ("spool_angle", "rad"),
+        ("spool_speed", "rad_per_s"),
+    ] {
+        cols.extend((1..=n).map(|i| format!("{name}_{i}_{unit}")));
+    }
+    cols.extend(
+        [
+            "cut_active",
+            "cut_force_n",
+            "thrust_force_n",
+            "cut_power_w",
+            "feasible",
+            "margin_n",
+            "binding_wire",
+            "violation_n",
+        ]
+        .map(String::from),
+    );
+    cols.join(",")
+}
+
+/// The whole time series as CSV, full precision (`{}` round-trips f64).
+pub fn csv(run: &Run) -> String {
+    let mut out = String::with_capacity(run.samples.len() * (40 + 6 * run.wires) * 20);
+    out.push_str(&csv_header(run.wires));
+    out.push('\n');
+    for s in &run.samples {
+        let mut row: Vec<f64> = vec![s.time, s.tip[0], s.tip[1], s.platform[0], s.platform[1], s.platform[2]];
+        for v in [&s.lengths, &s.length_rates, &s.tensions, &s.torques, &s.spool_angles, &s.spool_speeds] {
+            row.extend_from_slice(v);
+        }
+        let mut first = true;
+        for v in row {
+            if !first {
+                out.push(',');
+            }
+            first = false;
+            let _ = write!(out, "{v}");
+        }
+        let _ = writeln!(
+            out,
+            ",{},{},{},{},{},{},{},{}",
+            u8::from(s.cut_active),
+            s.cut_force,
+            s.thrust,
+            s.power,
+            u8::from(s.feasible),
+            s.margin,
+            s.binding_wire + 1,
+            s.violation
+        );
+    }
+    out
+}
+
+/// A rope of the catalogue, as written to the summary.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RopeOut {
+    pub size: String,
+    pub diameter_mm: f64,
+    pub family: String,
+    pub construction: String,
+    pub breaking_strength_n: f64,
+    pub description: String,
+}
+
+/// summary.json. Wires are 1-based; times in s.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    pub wires: usize,
+    pub samples: usize,
+    pub dt_s: f64,
+    pub start_time_s: f64,
+    pub end_time_s: f64,
+    pub material: String,
+    pub specific_energy_j_per_mm3: f64,
+    pub dull_tool: bool,
+    pub cut_force_n: f64,
+    pub thrust_force_n: f64,
+    pub cut_start_s: Option<f64>,
+    pub cut_end_s: Option<f64>,
+    pub cut_samples: usize,
+    pub max_cut_power_w: f64,
+    pub max_tension_n: f64,
+    pub max_tension_wire: usize,
+    pub max_tension_time_s: f64,
+    pub min_tension_n: f64,
+    pub max_motor_torque_nm: f64,
+    pub max_motor_torque_wire: usize,
+    pub max_motor_torque_time_s: f64,
+    pub tension_min_n: f64,
+    pub tension_max_n: f64,
+    pub all_feasible: bool,
+    pub infeasible_samples: usize,
+    pub first_infeasible_s: Option<f64>,
+    pub max_violation_n: f64,
+    pub min_margin_n: f64,
+    pub min_margin_wire: usize,
+    pub min_margin_time_s: f64,
+    pub safety_factor: f64,
+    pub required_breaking_strength_n: f64,
+    pub recommended_wire: Option<RopeOut>,
+    /// Why no rope is recommended; null when one is.
+    pub recommended_wire_message: Option<String>,
+}
+
+/// Index and value of the largest `key` over all samples and wires (first one on ties).
+fn arg_max(samples: &[Sample], key: impl Fn(&Sample) -> &[f64], abs: bool) -> (f64, usize, usize) {
+    let mut best = (f64::NEG_INFINITY, 0, 0);
+    for (k, s) in samples.iter().enumerate() {
+        for (i, &v) in key(s).iter().enumerate() {
+            let v = if abs { v.abs() } else { v };
+            if v > best.0 {
+                best = (v, i, k);
+            }
+        }
+    }
+    best
+}
+
+impl Summary {
+    pub fn new(run: &Run) -> Self {
+        let s = &run.samples;
+        let cut: Vec<&Sample> = s.iter().filter(|x| x.cut_active).collect();
+        let (max_t, _, _) = arg_max(s, |x| &x.tensions, false);
+        let (peak, peak_wire, peak_time) = run.peak;
+        debug_assert_eq!(max_t, peak);
+        let min_tension = s.iter().flat_map(|x| x.tensions.iter().copied()).fold(f64::INFINITY, f64::min);
+        let (torque, torque_wire, torque_k) = arg_max(s, |x| &x.torques, true);
+        let infeasible: Vec<&Sample> = s.iter().filter(|x| !x.feasible).collect();
+        let (mut min_margin, mut margin_wire, mut margin_time) = (f64::INFINITY, 0, 0.0);
+        for x in s {
+            if x.margin < min_margin {
+                (min_margin, margin_wire, margin_time) = (x.margin, x.binding_wire, x.time);
+            }
+        }
+        let required = wire_rope::required_breaking_strength(peak, run.safety_factor);
+        let catalogue = Catalogue::builtin();
+        let rope = catalogue.select(required, run.family).map(|r| RopeOut {
+            size: r.size.clone(),
+            diameter_mm: r.diameter * 1e3,
+            family: r.family.clone(),
+            construction: r.construction.clone(),
+            breaking_strength_n: r.breaking_strength,
+            description: r.describe(),
+        });
+        let message = rope.is_none().then(|| {
+            let strongest = catalogue
+                .ropes
+                .iter()
+                .filter(|r| run.family.admits(&r.family))
+                .map(|r| r.breaking_strength)
+                .fold(0.0, f64::max);
+            format!(
+                "none suffices: the required breaking strength {required:.1} N exceeds the strongest admitted rope of the catalogue ({strongest:.1} N)"
+            )
+        });
+        Self {
+            wires: run.wires,
+            samples: s.len(),
+            dt_s: run.dt,
+            start_time_s: s.first().map_or(0.0, |x| x.time),
+            end_time_s: s.last().map_or(0.0, |x| x.time),
+            material: run.material.clone(),
+            specific_energy_j_per_mm3: run.specific_energy / 1e9,
+            dull_tool: run.dull_tool,
+            cut_force_n: run.cut_force,
+            thrust_force_n: run.thrust_force,
+            cut_start_s: cut.first().map(|x| x.time),
+            cut_end_s: cut.last().map(|x| x.time),
+            cut_samples: cut.len(),
+            max_cut_power_w: s.iter().map(|x| x.power).fold(0.0, f64::max),
+            max_tension_n: peak,
+            max_tension_wire: peak_wire + 1,
+            max_tension_time_s: peak_time,
+            min_tension_n: min_tension,
+            max_motor_torque_nm: torque,
+            max_motor_torque_wire: torque_wire + 1,
+            max_motor_torque_time_s: s[torque_k].time,
+            tension_min_n: run.tension_limits.0,
+            tension_max_n: run.tension_limits.1,
+            all_feasible: infeasible.is_empty(),
+            infeasible_samples: infeasible.len(),
+            first_infeasible_s: infeasible.first().map(|x| x.time),
+            max_violation_n: s.iter().map(|x| x.violation).fold(0.0, f64::max),
+            min_margin_n: min_margin,
+            min_margin_wire: margin_wire + 1,
+            min_margin_time_s: margin_time,
+            safety_factor: run.safety_factor,
+            required_breaking_strength_n: required,
+            recommended_wire: rope,
+            recommended_wire_message: message,
+        }
+    }
+}
+
+/// Contiguous runs of cutting samples as (first, last) sample times.
+pub fn cut_intervals(samples: &[Sample]) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    let mut start: Option<f64> = None;
+    let mut last = 0.0;
+    for s in samples {
+        match (s.cut_active, start) {
+            (true, None) => start = Some(s.time),
+            (false, Some(a)) => {
+                out.push((a, last));
+                start = None;
+            }
+            _ => {}
+        }
+        last = s.time;
+    }
+    if let Some(a) = start {
+        out.push((a, last));
+    }
+    out
+}

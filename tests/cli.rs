@@ -1,0 +1,190 @@
+//! End-to-end tests of the `cablecut` binary: the paper's run, its outputs, and its errors.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+const BIN: &str = env!("CARGO_BIN_EXE_cablecut");
+
+const FIGURES: [&str; 5] =
+    ["fig6a_tool_tip.svg", "fig6b_platform.svg", "fig6c_configuration.svg", "fig7a_tensions.svg", "fig7b_torques.svg"];
+
+/// A fresh directory under target/ for one test.
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli").join(name);
+    let _ = fs::remove_dir_all(&dir);
+    fs::create_dir_all(&dir).expect("create the scratch directory");
+    dir
+}
+
+fn simulate(args: &[&str]) -> Output {
+    Command::new(BIN).arg("simulate").args(args).output().expect("run the cablecut binary")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+/// Runs with a scenario file holding `toml`, output into the same scratch directory.
+fn simulate_file(name: &str, toml: &str, extra: &[&str]) -> (Output, PathBuf) {
+    let dir = scratch(name);
+    let file = dir.join("scenario.toml");
+    fs::write(&file, toml).expect("write the scenario");
+    let out = dir.join("out");
+    let mut args = vec!["--scenario", file.to_str().unwrap(), "--out", out.to_str().unwrap()];
+    args.extend_from_slice(extra);
+    (simulate(&args), out)
+}
+
+fn summary(out: &Path) -> Value {
+    serde_json::from_str(&fs::read_to_string(out.join("summary.json")).expect("summary.json")).expect("valid JSON")
+}
+
+fn f(v: &Value, key: &str) -> f64 {
+    v[key].as_f64().unwrap_or_else(|| panic!("{key} is not a number: {}", v[key]))
+}
+
+/// Header and rows of the CSV, checking every row has the header's column count.
+fn csv(out: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let body = fs::read_to_string(out.join("timeseries.csv")).expect("timeseries.csv");
+    let mut lines = body.lines();
+    let header: Vec<String> = lines.next().expect("a header").split(',').map(String::from).collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|c| c.parse::<f64>().unwrap_or_else(|_| panic!("not a number: {c:?}"))).collect())
+        .collect();
+    for (k, r) in rows.iter().enumerate() {
+        assert_eq!(r.len(), header.len(), "row {k} has {} columns, the header {}", r.len(), header.len());
+    }
+    (header, rows)
+}
+
+#[test]
+fn default_run_reproduces_section_3() {
+    let out = scratch("default").join("out");
+    let run = simulate(&["--out", out.to_str().unwrap()]);
+    assert!(run.status.success(), "exit {:?}\nstderr: {}", run.status, text(&run.stderr));
+    let stdout = text(&run.stdout);
+    assert!(stdout.contains("1001 samples") && stdout.contains("recommended rope"), "stdout: {stdout}");
+
+    for name in ["timeseries.csv", "summary.json"].iter().chain(FIGURES.iter()) {
+        assert!(out.join(name).is_file(), "{name} missing");
+    }
+
+    let (header, rows) = csv(&out);
+    assert_eq!(rows.len(), 1001, "1001 samples over 0…10 s at 0.01 s");
+    assert_eq!(header.len(), 6 + 6 * 4 + 8);
+    for col in
+        ["time_s", "tip_x_m", "platform_phi_rad", "tension_1_n", "tension_4_n", "torque_1_nm", "cut_active", "feasible"]
+    {
+        assert!(header.iter().any(|h| h == col), "no column {col} in {header:?}");
+    }
+    assert_eq!(rows[0][0], 0.0);
+    assert_eq!(rows[1000][0], 10.0);
+
+    let s = summary(&out);
+    let peak = f(&s, "max_tension_n");
+    assert!((1.8e4..=2.3e4).contains(&peak), "peak tension {peak} N; the paper reports ≈ 2·10⁴ N");
+    // SPEC-NOTES 8: within 0.02 s of the paper's 3.06 s and 6.94 s (plus round-off).
+    let (a, b) = (f(&s, "cut_start_s"), f(&s, "cut_end_s"));
+    assert!((a - 3.06).abs() <= 0.02 + 1e-9, "cut starts at {a} s");
+    assert!((b - 6.94).abs() <= 0.02 + 1e-9, "cut ends at {b} s");
+    assert_eq!(s["all_feasible"], Value::Bool(true));
+    assert_eq!(s["infeasible_samples"].as_u64(), Some(0));
+    let required = f(&s, "required_breaking_strength_n");
+    assert!((required - 3.0 * peak).abs() <= 1e-9 * required, "{required} ≠ 3 × {peak}");
+    let rope = &s["recommended_wire"];
+    assert!(f(rope, "breaking_strength_n") >= required, "recommended rope too weak: {rope}");
+    assert_eq!(s["wires"].as_u64(), Some(4));
+    assert_eq!(s["samples"].as_u64(), Some(1001));
+    assert_eq!(f(&s, "dt_s"), 0.01);
+    assert_eq!(f(&s, "specific_energy_j_per_mm3"), 0.4);
+    assert!((f(&s, "cut_force_n") - 1600.0).abs() < 1e-9, "F_c = w_c d_ct u_t = 1600 N");
+    let (wire, t) = (s["max_tension_wire"].as_u64().unwrap() as usize, f(&s, "max_tension_time_s"));
+    let row = rows.iter().find(|r| r[0] == t).expect("the peak's sample");
+    let col = header.iter().position(|h| *h == format!("tension_{wire}_n")).unwrap();
+    assert_eq!(row[col], peak, "the peak is in the CSV at its wire and time");
+
+    // The CSV's cutting flag agrees with the summary.
+    let cut = header.iter().position(|h| h == "cut_active").unwrap();
+    let active: Vec<f64> = rows.iter().filter(|r| r[cut] == 1.0).map(|r| r[0]).collect();
+    assert_eq!((active.first().copied(), active.last().copied()), (Some(a), Some(b)));
+
+    for name in FIGURES {
+        let svg = fs::read_to_string(out.join(name)).expect("read SVG");
+        let head = svg.trim_start();
+        assert!(head.starts_with("<svg") || head.starts_with("<?xml"), "{name} does not start like SVG");
+        assert!(svg.trim_end().ends_with("</svg>"), "{name} is not closed");
+        assert!(svg.len() > 5_000 && svg.contains("<polyline"), "{name} has no lines");
+    }
+}
+
+#[test]
+fn invalid_field_exits_2_and_names_it() {
+    let (run, out) = simulate_file("invalid", "[platform]\nmass = -1\n", &[]);
+    assert_eq!(run.status.code(), Some(2));
+    assert!(text(&run.stderr).contains("platform.mass"), "stderr: {}", text(&run.stderr));
+    assert!(!out.join("summary.json").exists());
+}
+
+#[test]
+fn unknown_field_exits_2() {
+    let (run, _) = simulate_file("unknown", "[platform]\nmas = 2\n", &[]);
+    assert_eq!(run.status.code(), Some(2));
+    assert!(text(&run.stderr).contains("mas"), "stderr: {}", text(&run.stderr));
+}
+
+#[test]
+fn six_wires_run() {
+    let six = "[machine]\n\
+        anchors = [[-1.0, -0.75], [1.0, -0.75], [1.0, 0.75], [-1.0, 0.75], [0.0, -0.75], [0.0, 0.75]]\n\
+        attachment_angles_deg = [225, 315, 45, 135, 270, 90]\n";
+    let (run, out) = simulate_file("six", six, &[]);
+    assert!(run.status.success(), "stderr: {}", text(&run.stderr));
+    let (header, rows) = csv(&out);
+    assert_eq!(rows.len(), 1001);
+    assert_eq!(header.len(), 6 + 6 * 6 + 8);
+    assert!(header.iter().any(|h| h == "tension_6_n"));
+    let s = summary(&out);
+    assert_eq!(s["wires"].as_u64(), Some(6));
+    assert!(f(&s, "max_tension_n") > 0.0);
+}
+
+#[test]
+fn dt_flag_overrides_the_scenario() {
+    let (run, out) = simulate_file("dt", "[simulation]\ndt = 0.01\n", &["--dt", "0.02"]);
+    assert!(run.status.success(), "stderr: {}", text(&run.stderr));
+    assert_eq!(csv(&out).1.len(), 501);
+    assert_eq!(f(&summary(&out), "dt_s"), 0.02);
+    let bad = simulate(&["--dt", "-1", "--out", scratch("dt-bad").to_str().unwrap()]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(text(&bad.stderr).contains("simulation.dt"));
+}
+
+#[test]
+fn unsupported_wire_count_exits_2() {
+    let nine = "[machine]\n\
+        anchors = [[-1, -0.75], [1, -0.75], [1, 0.75], [-1, 0.75], [0, -0.75], [0, 0.75], [1, 0], [-1, 0], [0.5, 0.75]]\n\
+        attachment_angles_deg = [225, 315, 45, 135, 270, 90, 0, 180, 60]\n";
+    let (run, _) = simulate_file("nine", nine, &[]);
+    assert_eq!(run.status.code(), Some(2), "stderr: {}", text(&run.stderr));
+    assert!(text(&run.stderr).contains("machine.anchors"));
+}
+
+#[test]
+fn model_error_exits_1_with_time_and_cause() {
+    // All wires along one line through P: Jᵀ has rank 2.
+    let collinear = "[machine]\nanchors = [[-1.0, 0.0], [1.0, 0.0], [2.0, 0.0], [3.0, 0.0]]\nattachment_radius = 0.0\n";
+    let (run, _) = simulate_file("singular", collinear, &[]);
+    assert_eq!(run.status.code(), Some(1));
+    let err = text(&run.stderr);
+    assert!(err.contains("t = ") && err.contains("rank"), "stderr: {err}");
+}
+
+#[test]
+fn out_of_range_specific_energy_warns() {
+    let (run, _) = simulate_file("energy", "[material]\nspecific_energy = 0.2\n", &["--dt", "0.1"]);
+    assert!(run.status.success(), "stderr: {}", text(&run.stderr));
+    assert!(text(&run.stderr).contains("warning") && text(&run.stderr).contains("material.specific_energy"));
+}
