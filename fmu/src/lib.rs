@@ -1,6 +1,8 @@
 //! Packaging of CableCut.fmu: modelDescription.xml and documentation/index.html generated
 //! from the variable table of `cablecut::fmi2::variables`, and a reproducible ZIP archive.
 
+pub mod run;
+
 use std::io::{Cursor, Write};
 
 use cablecut::fmi2::instance::Instance;
