@@ -146,7 +146,8 @@ impl<const N: usize> Simulation<N> {
         if h.count > 0 && !(t > h.last_time) {
             return Err(ModelError::TimeNotIncreasing { t, last: h.last_time });
         }
-        let motion = trajectory::platform_motion(&p.tool, tip);
+        let (radius, angle0) = p.contact.tip_polar();
+        let motion = trajectory::platform_motion_polar(radius, angle0, tip);
         let wires = Wires::at(&p.machine, &motion.pose).ok_or_else(|| {
             let wire = (0..N)
                 .find(|&i| {

@@ -25,7 +25,8 @@ pub struct TensionLimits {
 /// Why no tension vector could be computed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum SolveError {
-    /// Jᵀ has rank < 3: the wires cannot balance every wrench at this pose.
+    /// Jᵀ has rank < 3: the wires cannot balance every wrench at this pose. `condition` is
+    /// the inverse Hadamard ratio of J's columns (∞ when exactly singular).
     Singular { condition: f64 },
     /// The active-set iteration exceeded its bound (never seen; reported, not hidden).
     IterationLimit,
@@ -62,9 +63,6 @@ pub struct Decomposition<const N: usize> {
 }
 
 impl<const N: usize> Decomposition<N> {
-    /// Relative size of R's smallest pivot below which Jᵀ is treated as rank-deficient.
-    pub const SINGULAR: f64 = 1e-10;
-
     pub fn new(j: &Jacobian<N>) -> Result<Self, SolveError> {
         let mut a = *j;
         let mut v = [PerWire::<N>::zeros(); 3];
@@ -99,10 +97,10 @@ impl<const N: usize> Decomposition<N> {
                 r[k][c] = a[(k, c)];
             }
         }
-        let big = r[0][0].abs().max(r[1][1].abs()).max(r[2][2].abs());
-        let small = r[0][0].abs().min(r[1][1].abs()).min(r[2][2].abs());
-        if !(small > Self::SINGULAR * big) {
-            return Err(SolveError::Singular { condition: if small > 0.0 { big / small } else { f64::INFINITY } });
+        let volume = (r[0][0] * r[1][1] * r[2][2]).abs();
+        let cols = j.column(0).norm() * j.column(1).norm() * j.column(2).norm();
+        if !(volume > SINGULAR_RATIO * cols) {
+            return Err(SolveError::Singular { condition: if volume > 0.0 { cols / volume } else { f64::INFINITY } });
         }
         Ok(Self { v, r })
     }
@@ -142,8 +140,21 @@ impl<const N: usize> Decomposition<N> {
     }
 }
 
+/// Hadamard ratio |det(JᵀJ)|^½ / (|c_1| |c_2| |c_3|) of J's columns below which Jᵀ counts as
+/// rank-deficient. It is 1 for orthogonal columns and does not depend on their scale.
+pub const SINGULAR_RATIO: f64 = 1e-10;
+
 /// Resolves the redundancy for the wrench `w` the wires must exert (eq. 24).
 pub fn solve<const N: usize>(j: &Jacobian<N>, w: &Wrench, limits: &TensionLimits) -> Result<TensionSolution<N>, SolveError> {
+    if N == 4 {
+        let (tau_p, n) = cofactor_r1(j, w)?;
+        return finish(tau_p, &[n], limits);
+    }
+    solve_qr(j, w, limits)
+}
+
+/// The general path (Householder QR of J), for any n ≥ 4; [`solve`] uses it for n > 4.
+pub fn solve_qr<const N: usize>(j: &Jacobian<N>, w: &Wrench, limits: &TensionLimits) -> Result<TensionSolution<N>, SolveError> {
     let dec = Decomposition::new(j)?;
     let tau_p = dec.particular(w);
     let r = N - 3;
@@ -151,7 +162,48 @@ pub fn solve<const N: usize>(j: &Jacobian<N>, w: &Wrench, limits: &TensionLimits
     for (k, b) in basis.iter_mut().enumerate().take(r) {
         *b = dec.null_vector(k);
     }
-    let basis = &basis[..r];
+    finish(tau_p, &basis[..r], limits)
+}
+
+/// For n = 4 (r = 1): the null vector of Jᵀ by cofactors, n_i = (−1)^i det(J without row i)
+/// (so |n|² = det(JᵀJ) by Cauchy–Binet), and τ_p from the best-conditioned 3×3 subsystem
+/// solved by Cramer's rule, projected onto range(J) (eq. 27).
+fn cofactor_r1<const N: usize>(j: &Jacobian<N>, w: &Wrench) -> Result<(PerWire<N>, PerWire<N>), SolveError> {
+    let row = |i: usize| nalgebra::Vector3::new(j[(i, 0)], j[(i, 1)], j[(i, 2)]);
+    let r = [row(0), row(1), row(2), row(3)];
+    let det = |a: &Wrench, b: &Wrench, c: &Wrench| a.dot(&b.cross(c));
+    let d = [det(&r[1], &r[2], &r[3]), det(&r[0], &r[2], &r[3]), det(&r[0], &r[1], &r[3]), det(&r[0], &r[1], &r[2])];
+    let mut n = PerWire::<N>::zeros();
+    for i in 0..4 {
+        n[i] = if i % 2 == 0 { d[i] } else { -d[i] };
+    }
+    let volume = n.norm();
+    let cols = j.column(0).norm() * j.column(1).norm() * j.column(2).norm();
+    if !(volume > SINGULAR_RATIO * cols) {
+        return Err(SolveError::Singular { condition: if volume > 0.0 { cols / volume } else { f64::INFINITY } });
+    }
+    // Subsystem without wire k, the one with the largest minor.
+    let k = (0..4).fold(0, |b, i| if d[i].abs() > d[b].abs() { i } else { b });
+    let idx: [usize; 3] = match k {
+        0 => [1, 2, 3],
+        1 => [0, 2, 3],
+        2 => [0, 1, 3],
+        _ => [0, 1, 2],
+    };
+    let [a, b, c] = idx.map(|i| r[i]);
+    let mut tau = PerWire::<N>::zeros();
+    tau[idx[0]] = det(w, &b, &c) / d[k];
+    tau[idx[1]] = det(&a, w, &c) / d[k];
+    tau[idx[2]] = det(&a, &b, w) / d[k];
+    let unit = n / volume;
+    let unit = if unit.sum() < 0.0 { -unit } else { unit };
+    let tau_p = tau - unit * unit.dot(&tau);
+    Ok((tau_p, unit))
+}
+
+/// λ*, the tensions and their diagnostics for τ = τ_p + Nλ.
+fn finish<const N: usize>(tau_p: PerWire<N>, basis: &[PerWire<N>], limits: &TensionLimits) -> Result<TensionSolution<N>, SolveError> {
+    let r = basis.len();
     let mut lambda = [0.0; N];
     let mut interval = None;
     let feasible;

@@ -76,6 +76,11 @@ pub struct PlatformMotion {
 /// Platform motion for a tool-tip path (eqs. 9, 11, 12), with θ_PC2 = θ_PC2(0) + φ.
 pub fn platform_motion(tool: &Tool, tip: &ToolPath) -> PlatformMotion {
     let (r, theta0) = tool.polar();
+    platform_motion_polar(r, theta0, tip)
+}
+
+/// [`platform_motion`] with |r_C2/P| = `r` and θ_PC2(0) = `theta0` already known.
+pub fn platform_motion_polar(r: f64, theta0: f64, tip: &ToolPath) -> PlatformMotion {
     let (s, c) = (theta0 + tip.phi).sin_cos();
     let w = tip.omega;
     PlatformMotion {

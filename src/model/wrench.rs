@@ -40,9 +40,10 @@ impl Contact {
 pub struct ContactModel {
     pub workpiece: Workpiece,
     pub cutting: Cutting,
-    /// Surface slope φ_w and its unit tangent.
+    /// Surface slope φ_w, its unit tangent and length |W2 − W1|.
     slope: f64,
     tangent: Vec2,
+    length: f64,
     /// |r_C2/P| and θ_PC2(0) of the tool (eq. 10).
     tip_radius: f64,
     tip_angle0: f64,
@@ -54,12 +55,27 @@ impl ContactModel {
         let slope = workpiece.slope();
         let (tip_radius, tip_angle0) = tool.polar();
         let thrust_ratio = cutting.thrust_ratio();
-        Self { tangent: Vec2::new(slope.cos(), slope.sin()), workpiece, cutting, slope, tip_radius, tip_angle0, thrust_ratio }
+        let length = (workpiece.w2 - workpiece.w1).norm();
+        Self { tangent: Vec2::new(slope.cos(), slope.sin()), length, workpiece, cutting, slope, tip_radius, tip_angle0, thrust_ratio }
+    }
+
+    /// |r_C2/P| and θ_PC2(0) (eq. 10).
+    pub fn tip_polar(&self) -> (f64, f64) {
+        (self.tip_radius, self.tip_angle0)
+    }
+
+    /// [`Workpiece::depth_at`] with the surface's tangent and length precomputed.
+    fn depth_at(&self, tip: &Vec2) -> Option<f64> {
+        let t = &self.tangent;
+        let rel = tip - self.workpiece.w1;
+        let along = rel.dot(t);
+        let below = t.y * rel.x - t.x * rel.y;
+        (along >= 0.0 && along <= self.length && below > 0.0).then_some(below)
     }
 
     /// Contact for the tip moving along `tip` with specific energy `u_t` (J/m³).
     pub fn contact(&self, tip: &ToolPath, specific_energy: f64) -> Contact {
-        let Some(depth) = self.workpiece.depth_at(&tip.pos) else {
+        let Some(depth) = self.depth_at(&tip.pos) else {
             return Contact::default();
         };
         let along = tip.vel.dot(&self.tangent);
@@ -70,7 +86,7 @@ impl ContactModel {
         let sgn = along.signum();
         let force = self.cutting.cutting_force(depth, specific_energy);
         let k = self.thrust_ratio;
-        let (sw, cw) = self.slope.sin_cos();
+        let (sw, cw) = (self.tangent.y, self.tangent.x);
         let (r, th) = (self.tip_radius, self.tip_angle0 + tip.phi);
         let (sd, cd) = (self.slope - th).sin_cos();
         // eq. (25)
