@@ -172,17 +172,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // SAFETY: non-NULL; read once, only during this call (FMI 2.0.5 #1923).
         let (logger, env) = unsafe { ((*functions).logger, (*functions).componentEnvironment) };
         // SAFETY: NUL-terminated or NULL (FMI contract).
-        let name = unsafe { c_str(instance_name) };
-        let shown = match name {
-            Some(n) if !n.to_bytes().iter().all(u8::is_ascii_whitespace) => n,
-            _ => c"(unnamed)",
-        };
-        let log = Logger::new(logger, env, shown, bool_arg(logging_on));
+        let name = unsafe { c_str(instance_name) }.filter(|n| !n.to_bytes().iter().all(u8::is_ascii_whitespace));
+        let log = Logger::new(logger, env, name.unwrap_or(c"(unnamed)"), bool_arg(logging_on));
         let fail = |msg: String| {
             log.log(fmi2Status::fmi2Error, &format!("fmi2Instantiate: {msg}"));
             std::ptr::null_mut()
         };
-        if shown == c"(unnamed)" {
+        if name.is_none() {
             return fail("instanceName is NULL or blank".into());
         }
         if fmu_type != fmi2CoSimulation {
@@ -415,7 +411,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) 
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     export(c, &masks::FREE_FMU_STATE, |inst| {
         if state.is_null() {
-            return Err(Failure::error("FMUstate pointer is NULL"));
+            return ok(); // "If a null pointer is provided, the call is ignored." (FMI 2.0 §2.1.8)
         }
         // SAFETY: non-NULL pointer to the host's fmi2FMUstate variable.
         let slot = unsafe { &mut *state };

@@ -9,7 +9,7 @@ use super::types::fmi2Status;
 use super::variables::{Causality, Key, Type, Variability, Variable, WIRES, table};
 use crate::model::cutting::MATERIALS;
 use crate::model::math::{Vec2, Wrench};
-use crate::model::scenario::SpoolAccelerationSpec;
+use crate::model::scenario::{Degrees, EnergySpec, SpoolAccelerationSpec};
 use crate::model::trajectory::ToolPath;
 use crate::model::wire_rope::{Catalogue, Family, required_breaking_strength};
 use crate::model::{ModelError, Scenario, Simulation, Step};
@@ -45,6 +45,14 @@ pub fn model_failure(e: &ModelError) -> Failure {
             Failure::error(e.to_string())
         }
     }
+}
+
+/// Outside fmi2DoStep a failed computation is an error: only DoStep may discard.
+fn not_discard(mut f: Failure) -> Failure {
+    if f.status == fmi2Status::fmi2Discard {
+        f.status = fmi2Status::fmi2Error;
+    }
+    f
 }
 
 /// Where the tool path comes from (parameter `path.source`).
@@ -98,13 +106,12 @@ impl Core {
     pub fn get_real(&self, key: Key) -> Option<f64> {
         use Key::*;
         let s = &self.scenario;
-        let rad = f64::to_radians;
         let i = &self.inputs;
         Some(match key {
             AnchorX(k) => s.machine.anchors[k][0],
             AnchorY(k) => s.machine.anchors[k][1],
             AttachRadius(k) => s.machine.attachment_radius.get(k),
-            AttachAngle(k) => rad(s.machine.attachment_angles_deg[k]),
+            AttachAngle(k) => s.machine.attachment_angles_deg[k].rad,
             PlatformMass => s.platform.mass,
             PlatformInertia => s.platform.inertia,
             SpoolRadius(k) => s.spools.radius.get(k),
@@ -112,9 +119,9 @@ impl Core {
             SpoolDamping(k) => s.spools.damping.get(k),
             Gravity => s.machine.gravity,
             ToolMountRadius => s.tool.mount_radius,
-            ToolMountAngle => rad(s.tool.mount_angle_deg),
+            ToolMountAngle => s.tool.mount_angle_deg.rad,
             ToolLength => s.tool.length,
-            ToolAngle => rad(s.tool.angle_deg),
+            ToolAngle => s.tool.angle_deg.rad,
             W1X => s.workpiece.w1[0],
             W1Y => s.workpiece.w1[1],
             W2X => s.workpiece.w2[0],
@@ -124,11 +131,11 @@ impl Core {
             CutApproach => s.cut.approach,
             CutRetract => s.cut.retract,
             Friction => s.cut.friction,
-            RakeAngle => rad(s.cut.rake_angle_deg),
+            RakeAngle => s.cut.rake_angle_deg.rad,
             PathStart => s.trajectory.start_time,
             PathDuration => s.trajectory.duration,
-            PathPhiStart => rad(s.trajectory.phi_start_deg),
-            PathPhiEnd => rad(s.trajectory.phi_end_deg),
+            PathPhiStart => s.trajectory.phi_start_deg.rad,
+            PathPhiEnd => s.trajectory.phi_end_deg.rad,
             TensionMin => s.limits.tension_min,
             TensionMax => s.limits.tension_max,
             SafetyFactor => s.limits.safety_factor,
@@ -155,7 +162,6 @@ impl Core {
         if !v.is_finite() {
             return Err(format!("{} = {v} rejected: the value must be finite", var.name));
         }
-        let deg = f64::to_degrees;
         let n = WIRES;
         let s = &mut self.scenario;
         let i = &mut self.inputs;
@@ -163,7 +169,7 @@ impl Core {
             AnchorX(k) => s.machine.anchors[k][0] = v,
             AnchorY(k) => s.machine.anchors[k][1] = v,
             AttachRadius(k) => s.machine.attachment_radius.set(k, n, v),
-            AttachAngle(k) => s.machine.attachment_angles_deg[k] = deg(v),
+            AttachAngle(k) => s.machine.attachment_angles_deg[k] = Degrees::from_rad(v),
             PlatformMass => s.platform.mass = v,
             PlatformInertia => s.platform.inertia = v,
             SpoolRadius(k) => s.spools.radius.set(k, n, v),
@@ -171,9 +177,9 @@ impl Core {
             SpoolDamping(k) => s.spools.damping.set(k, n, v),
             Gravity => s.machine.gravity = v,
             ToolMountRadius => s.tool.mount_radius = v,
-            ToolMountAngle => s.tool.mount_angle_deg = deg(v),
+            ToolMountAngle => s.tool.mount_angle_deg = Degrees::from_rad(v),
             ToolLength => s.tool.length = v,
-            ToolAngle => s.tool.angle_deg = deg(v),
+            ToolAngle => s.tool.angle_deg = Degrees::from_rad(v),
             W1X => s.workpiece.w1[0] = v,
             W1Y => s.workpiece.w1[1] = v,
             W2X => s.workpiece.w2[0] = v,
@@ -183,11 +189,11 @@ impl Core {
             CutApproach => s.cut.approach = v,
             CutRetract => s.cut.retract = v,
             Friction => s.cut.friction = v,
-            RakeAngle => s.cut.rake_angle_deg = deg(v),
+            RakeAngle => s.cut.rake_angle_deg = Degrees::from_rad(v),
             PathStart => s.trajectory.start_time = v,
             PathDuration => s.trajectory.duration = v,
-            PathPhiStart => s.trajectory.phi_start_deg = deg(v),
-            PathPhiEnd => s.trajectory.phi_end_deg = deg(v),
+            PathPhiStart => s.trajectory.phi_start_deg = Degrees::from_rad(v),
+            PathPhiEnd => s.trajectory.phi_end_deg = Degrees::from_rad(v),
             TensionMin => s.limits.tension_min = v,
             TensionMax => s.limits.tension_max = v,
             SafetyFactor => s.limits.safety_factor = v,
@@ -204,8 +210,10 @@ impl Core {
                 if v < 0.0 {
                     return Err(format!("specificEnergy = {v} rejected: it cannot be negative"));
                 }
+                if v != i.specific_energy {
+                    self.energy_warned = false;
+                }
                 i.specific_energy = v;
-                self.energy_warned = false;
             }
             ExtFx => i.external.x = v,
             ExtFy => i.external.y = v,
@@ -242,6 +250,10 @@ impl Core {
             Key::Material => {
                 self.fmu.material = v;
                 self.scenario.material.name = if k == 0 { "custom".into() } else { MATERIALS[k - 1].key.into() };
+                if k == 0 {
+                    // The FMU takes u_t from its input; the scenario only needs a valid value.
+                    self.scenario.material.specific_energy = EnergySpec::Value(self.inputs.specific_energy * 1e-9);
+                }
                 self.energy_warned = false;
             }
             Key::PathSource => {
@@ -348,11 +360,11 @@ impl Instance {
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Outcome {
         if !start.is_finite() {
-            return Err(Failure::error(format!("fmi2SetupExperiment: startTime {start} is not finite")));
+            return Err(Failure::error(format!("startTime {start} is not finite")));
         }
         if let Some(stop) = stop {
             if !(stop >= start) {
-                return Err(Failure::error(format!("fmi2SetupExperiment: stopTime {stop} is before startTime {start}")));
+                return Err(Failure::error(format!("stopTime {stop} is before startTime {start}")));
             }
         }
         self.core.start_time = start;
@@ -369,7 +381,7 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Outcome {
-        let status = self.refresh()?;
+        let status = self.refresh().map_err(not_discard)?;
         self.core.state = States::STEP_COMPLETE;
         self.log.event(&format!("initialized at t = {} s", self.core.time));
         Ok(status)
@@ -388,12 +400,7 @@ impl Instance {
     /// Recomputes the outputs at `core.time` if anything changed since.
     pub fn refresh(&mut self) -> Outcome {
         if self.sim.is_none() {
-            let params = self.core.scenario.params::<WIRES>().map_err(|e| match e {
-                ModelError::InvalidParameter { name, reason } => {
-                    Failure::error(format!("invalid parameter {}: {reason}", fmi_parameter_name(&name)))
-                }
-                e => model_failure(&e),
-            })?;
+            let params = self.core.scenario.params::<WIRES>().map_err(|e| Failure::error(describe(&e)))?;
             let mut sim = Simulation::new(params);
             sim.history = self.core.history;
             self.sim = Some(sim);
@@ -451,24 +458,24 @@ impl Instance {
     /// fmi2DoStep from `tc` over `h`: inputs held, outputs at tc + h.
     pub fn do_step(&mut self, tc: f64, h: f64) -> Outcome {
         if !(h.is_finite() && h > 0.0) {
-            return Err(Failure::error(format!("fmi2DoStep: communicationStepSize {h} must be a positive finite number")));
+            return Err(Failure::error(format!("communicationStepSize {h} must be a positive finite number")));
         }
         let t = self.core.time;
         if !tc.is_finite() || (tc - t).abs() > 1e-9 * t.abs().max(1.0) {
             return Err(Failure::error(format!(
-                "fmi2DoStep: currentCommunicationPoint {tc} does not follow the last communication point {t}"
+                "currentCommunicationPoint {tc} does not follow the last communication point {t}"
             )));
         }
         let t1 = tc + h;
         if !(t1 > tc) {
-            return Err(Failure::error(format!("fmi2DoStep: step {h} s is too small to advance from t = {tc} s")));
+            return Err(Failure::error(format!("step {h} s is too small to advance from t = {tc} s")));
         }
         if let Some(stop) = self.core.stop_time {
             if t1 > stop + 1e-9 * stop.abs().max(1.0) {
-                return Err(Failure::error(format!("fmi2DoStep: t + h = {t1} s is past the stopTime {stop} s")));
+                return Err(Failure::error(format!("t + h = {t1} s is past the stopTime {stop} s")));
             }
         }
-        self.core.time = tc;
+        // The outputs in force at the step's start were computed at `t`, which matches `tc`.
         let mut status = self.refresh().map_err(|f| self.fail_step(f))?;
         let step0 = self.current.expect("refreshed");
         let sim = self.sim.as_mut().expect("refreshed");
@@ -535,7 +542,7 @@ impl Instance {
 
     /// The outputs at the current time (refreshing them if inputs or parameters changed).
     pub fn outputs(&mut self) -> Result<&Step<WIRES>, Failure> {
-        self.refresh()?;
+        self.refresh().map_err(not_discard)?;
         Ok(self.current.as_ref().expect("refreshed"))
     }
 
@@ -604,20 +611,34 @@ impl Instance {
     pub fn set_real(&mut self, vr: u32, v: f64) -> Result<(), Failure> {
         let var = row(&self.table, vr, Type::Real)?;
         check_settable(self.core.state, var)?;
+        let before = self.tunable_guard(var);
         self.core.assign_real(var, v).map_err(Failure::error)?;
-        let input = var.causality == Causality::Input;
-        self.changed(input);
-        Ok(())
+        self.changed(vr, before)
     }
 
-    /// After a set: inputs end an extrapolation; parameters rebuild the model.
-    fn changed(&mut self, input: bool) {
-        if input {
+    /// Between steps, a tunable parameter must leave a valid scenario: keep the old one to
+    /// fall back to.
+    fn tunable_guard(&self, var: &Variable) -> Option<crate::model::Scenario> {
+        (var.causality == Causality::Parameter && self.core.state == States::STEP_COMPLETE).then(|| self.core.scenario.clone())
+    }
+
+    /// After a set: inputs end an extrapolation; parameters rebuild the model. A tunable
+    /// parameter that makes the scenario invalid is refused and the old value kept.
+    fn changed(&mut self, vr: u32, before: Option<crate::model::Scenario>) -> Result<(), Failure> {
+        let var = &self.table[vr as usize];
+        if var.causality == Causality::Input {
             self.core.extrapolated = None;
         } else {
+            if let Some(old) = before {
+                if let Err(e) = self.core.scenario.params::<WIRES>() {
+                    self.core.scenario = old;
+                    return Err(Failure::error(format!("{} refused: {}", var.name, describe(&e))));
+                }
+            }
             self.sim = None;
         }
         self.dirty = true;
+        Ok(())
     }
 
     pub fn get_integer(&mut self, vr: u32) -> Result<i32, Failure> {
@@ -635,10 +656,9 @@ impl Instance {
     pub fn set_integer(&mut self, vr: u32, v: i32) -> Result<(), Failure> {
         let var = row(&self.table, vr, Type::Integer)?;
         check_settable(self.core.state, var)?;
+        let before = self.tunable_guard(var);
         self.core.assign_integer(var, v).map_err(Failure::error)?;
-        let input = var.causality == Causality::Input;
-        self.changed(input);
-        Ok(())
+        self.changed(vr, before)
     }
 
     pub fn get_boolean(&mut self, vr: u32) -> Result<bool, Failure> {
@@ -656,10 +676,9 @@ impl Instance {
     pub fn set_boolean(&mut self, vr: u32, v: bool) -> Result<(), Failure> {
         let var = row(&self.table, vr, Type::Boolean)?;
         check_settable(self.core.state, var)?;
+        let before = self.tunable_guard(var);
         self.core.assign_boolean(var, v).map_err(Failure::error)?;
-        let input = var.causality == Causality::Input;
-        self.changed(input);
-        Ok(())
+        self.changed(vr, before)
     }
 
     /// The string stays valid until the next call on this instance.
@@ -698,6 +717,14 @@ impl Instance {
         self.dirty = true;
     }
 
+}
+
+/// A scenario error in FMI terms: "invalid parameter spool[2].radius: …".
+fn describe(e: &ModelError) -> String {
+    match e {
+        ModelError::InvalidParameter { name, reason } => format!("invalid parameter {}: {reason}", fmi_parameter_name(name)),
+        e => e.to_string(),
+    }
 }
 
 /// The row of value reference `vr`, if it has type `ty`.

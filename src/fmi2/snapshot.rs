@@ -181,7 +181,11 @@ pub fn deserialize(bytes: &[u8], table: &[Variable], guid: &str) -> Result<Core,
         return Err("payload length does not match".into());
     }
     let bits = r.u32()?;
-    let state = u16::try_from(bits).ok().and_then(States::from_bits).ok_or_else(|| format!("invalid state bits {bits}"))?;
+    let state = u16::try_from(bits)
+        .ok()
+        .and_then(States::from_bits)
+        .filter(|&s| s != States::STEP_IN_PROGRESS && s != States::FATAL)
+        .ok_or_else(|| format!("invalid or unrecordable state bits {bits}"))?;
     let mut core = Core {
         state,
         time: r.finite("time")?,

@@ -13,6 +13,30 @@ use super::trajectory::{PlannedPath, Tool, Workpiece};
 use super::wire_rope::Family;
 use super::wrench::ContactModel;
 
+/// An angle written in degrees in scenario files and kept in radians, so that a value set in
+/// radians (by the FMU) reads back bit for bit.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(from = "f64")]
+pub struct Degrees {
+    pub rad: f64,
+}
+
+impl From<f64> for Degrees {
+    fn from(deg: f64) -> Self {
+        Self { rad: deg.to_radians() }
+    }
+}
+
+impl Degrees {
+    pub fn from_rad(rad: f64) -> Self {
+        Self { rad }
+    }
+    /// The angle in degrees.
+    pub fn deg(self) -> f64 {
+        self.rad.to_degrees()
+    }
+}
+
 /// One value for every wire, or one per wire.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
 #[serde(untagged)]
@@ -68,7 +92,7 @@ pub struct MachineSpec {
     /// r_Bi/P (m).
     pub attachment_radius: PerWireValue,
     /// θ_i (deg).
-    pub attachment_angles_deg: Vec<f64>,
+    pub attachment_angles_deg: Vec<Degrees>,
     /// g (m/s²).
     pub gravity: f64,
 }
@@ -99,11 +123,11 @@ pub struct ToolSpec {
     /// |r_C1/P| (m).
     pub mount_radius: f64,
     /// θ_c1 (deg).
-    pub mount_angle_deg: f64,
+    pub mount_angle_deg: Degrees,
     /// |r_C2/C1| (m).
     pub length: f64,
     /// θ_c2 (deg), from the direction of r_C1/P.
-    pub angle_deg: f64,
+    pub angle_deg: Degrees,
 }
 
 #[derive(Clone, Debug, PartialEq, Deserialize)]
@@ -128,7 +152,7 @@ pub struct CutSpec {
     /// μ_k.
     pub friction: f64,
     /// α_r (deg).
-    pub rake_angle_deg: f64,
+    pub rake_angle_deg: Degrees,
 }
 
 /// Specific energy: Table 1's minimum or maximum for the material, or a value in J/mm³.
@@ -165,8 +189,8 @@ pub struct TrajectorySpec {
     /// Time from W5 to W6 (s).
     pub duration: f64,
     /// φ at W5 and at W6 (deg).
-    pub phi_start_deg: f64,
-    pub phi_end_deg: f64,
+    pub phi_start_deg: Degrees,
+    pub phi_end_deg: Degrees,
 }
 
 #[derive(Clone, Debug, PartialEq, Deserialize)]
@@ -211,7 +235,7 @@ impl Default for MachineSpec {
         Self {
             anchors: vec![[-1.0, -0.75], [1.0, -0.75], [1.0, 0.75], [-1.0, 0.75]],
             attachment_radius: PerWireValue::All(0.125),
-            attachment_angles_deg: vec![225.0, 315.0, 45.0, 135.0],
+            attachment_angles_deg: [225.0, 315.0, 45.0, 135.0].map(Degrees::from).to_vec(),
             gravity: 9.81,
         }
     }
@@ -228,7 +252,7 @@ impl Default for SpoolSpec {
 }
 impl Default for ToolSpec {
     fn default() -> Self {
-        Self { mount_radius: 0.12, mount_angle_deg: 240.0, length: 0.12, angle_deg: 50.0 }
+        Self { mount_radius: 0.12, mount_angle_deg: 240.0.into(), length: 0.12, angle_deg: 50.0.into() }
     }
 }
 impl Default for WorkpieceSpec {
@@ -238,7 +262,7 @@ impl Default for WorkpieceSpec {
 }
 impl Default for CutSpec {
     fn default() -> Self {
-        Self { depth: 0.001, width: 0.004, approach: 0.2, retract: 0.2, friction: 0.5, rake_angle_deg: 10.0 }
+        Self { depth: 0.001, width: 0.004, approach: 0.2, retract: 0.2, friction: 0.5, rake_angle_deg: 10.0.into() }
     }
 }
 impl Default for MaterialSpec {
@@ -248,7 +272,7 @@ impl Default for MaterialSpec {
 }
 impl Default for TrajectorySpec {
     fn default() -> Self {
-        Self { start_time: 0.0, duration: 10.0, phi_start_deg: 0.0, phi_end_deg: 2.0 }
+        Self { start_time: 0.0, duration: 10.0, phi_start_deg: 0.0.into(), phi_end_deg: 2.0.into() }
     }
 }
 impl Default for LimitSpec {
@@ -372,7 +396,7 @@ impl Scenario {
         }
         for i in 0..n {
             non_negative(&format!("machine.attachment_radius[{}]", i + 1), self.machine.attachment_radius.get(i))?;
-            finite(&format!("machine.attachment_angles_deg[{}]", i + 1), self.machine.attachment_angles_deg[i])?;
+            finite(&format!("machine.attachment_angles_deg[{}]", i + 1), self.machine.attachment_angles_deg[i].deg())?;
             positive(&format!("spools.radius[{}]", i + 1), self.spools.radius.get(i))?;
             non_negative(&format!("spools.inertia[{}]", i + 1), self.spools.inertia.get(i))?;
             non_negative(&format!("spools.damping[{}]", i + 1), self.spools.damping.get(i))?;
@@ -381,9 +405,9 @@ impl Scenario {
         positive("platform.mass", self.platform.mass)?;
         positive("platform.inertia", self.platform.inertia)?;
         non_negative("tool.mount_radius", self.tool.mount_radius)?;
-        finite("tool.mount_angle_deg", self.tool.mount_angle_deg)?;
+        finite("tool.mount_angle_deg", self.tool.mount_angle_deg.deg())?;
         non_negative("tool.length", self.tool.length)?;
-        finite("tool.angle_deg", self.tool.angle_deg)?;
+        finite("tool.angle_deg", self.tool.angle_deg.deg())?;
         for (k, w) in [("workpiece.w1", self.workpiece.w1), ("workpiece.w2", self.workpiece.w2)] {
             finite(&format!("{k}[0]"), w[0])?;
             finite(&format!("{k}[1]"), w[1])?;
@@ -396,7 +420,8 @@ impl Scenario {
         non_negative("cut.approach", self.cut.approach)?;
         non_negative("cut.retract", self.cut.retract)?;
         non_negative("cut.friction", self.cut.friction)?;
-        check("cut.rake_angle_deg", self.cut.rake_angle_deg, self.cut.rake_angle_deg.abs() < 90.0, "must lie in (−90, 90)")?;
+        let rake = self.cut.rake_angle_deg;
+        check("cut.rake_angle_deg", rake.deg(), rake.rad.abs() < std::f64::consts::FRAC_PI_2, "must lie in (−90, 90) degrees")?;
         if self.material.name != "custom" && cutting::material(&self.material.name).is_none() {
             let keys: Vec<&str> = MATERIALS.iter().map(|m| m.key).collect();
             return Err(ModelError::invalid(
@@ -407,14 +432,14 @@ impl Scenario {
         self.specific_energy()?;
         finite("trajectory.start_time", self.trajectory.start_time)?;
         positive("trajectory.duration", self.trajectory.duration)?;
-        finite("trajectory.phi_start_deg", self.trajectory.phi_start_deg)?;
-        finite("trajectory.phi_end_deg", self.trajectory.phi_end_deg)?;
+        finite("trajectory.phi_start_deg", self.trajectory.phi_start_deg.deg())?;
+        finite("trajectory.phi_end_deg", self.trajectory.phi_end_deg.deg())?;
         non_negative("limits.tension_min", self.limits.tension_min)?;
         check(
             "limits.tension_max",
             self.limits.tension_max,
             self.limits.tension_max > self.limits.tension_min,
-            &format!("must exceed limits.tension_min ({} N)", self.limits.tension_min),
+            &format!("must exceed the minimum tension ({} N)", self.limits.tension_min),
         )?;
         check("limits.safety_factor", self.limits.safety_factor, self.limits.safety_factor >= 1.0, "must be at least 1")?;
         positive("simulation.dt", self.simulation.dt)?;
@@ -430,12 +455,11 @@ impl Scenario {
         if self.wires() != N {
             return Err(ModelError::invalid("machine.anchors", format!("this build needs exactly {N} anchors, got {}", self.wires())));
         }
-        let deg = f64::to_radians;
         let m = &self.machine;
         let machine = Machine::<N> {
             anchors: std::array::from_fn(|i| Vec2::new(m.anchors[i][0], m.anchors[i][1])),
             attach_radius: PerWire::from_fn(|i, _| m.attachment_radius.get(i)),
-            attach_angle: PerWire::from_fn(|i, _| deg(m.attachment_angles_deg[i])),
+            attach_angle: PerWire::from_fn(|i, _| m.attachment_angles_deg[i].rad),
             mass: self.platform.mass,
             inertia: self.platform.inertia,
             spool_radius: PerWire::from_fn(|i, _| self.spools.radius.get(i)),
@@ -445,9 +469,9 @@ impl Scenario {
         };
         let tool = Tool {
             mount_radius: self.tool.mount_radius,
-            mount_angle: deg(self.tool.mount_angle_deg),
+            mount_angle: self.tool.mount_angle_deg.rad,
             length: self.tool.length,
-            angle: deg(self.tool.angle_deg),
+            angle: self.tool.angle_deg.rad,
         };
         let w = &self.workpiece;
         let workpiece = Workpiece {
@@ -460,11 +484,11 @@ impl Scenario {
         let cutting = Cutting {
             width: self.cut.width,
             friction: self.cut.friction,
-            rake_angle: deg(self.cut.rake_angle_deg),
+            rake_angle: self.cut.rake_angle_deg.rad,
             dull_tool: self.material.dull_tool,
         };
         let tr = &self.trajectory;
-        let path = PlannedPath::new(&workpiece.points(), tr.start_time, tr.duration, deg(tr.phi_start_deg), deg(tr.phi_end_deg));
+        let path = PlannedPath::new(&workpiece.points(), tr.start_time, tr.duration, tr.phi_start_deg.rad, tr.phi_end_deg.rad);
         Ok(Params {
             contact: ContactModel::new(workpiece, cutting, &tool),
             machine,

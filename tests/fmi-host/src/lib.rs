@@ -1,0 +1,1 @@
+//! Nothing here: the host tests are tests/*.rs (see Cargo.toml).

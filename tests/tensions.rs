@@ -1,0 +1,670 @@
+//! Redundancy resolution (eqs. 26–33, SPEC-NOTES 7) against independent oracles:
+//! a closed-form r = 1 interval, Clarabel (a general QP/LP solver) and, for 6 wires, a
+//! brute-force enumeration of active sets.
+
+mod common;
+
+use cablecut::model::Simulation;
+use cablecut::model::geometry::Machine;
+use cablecut::model::kinematics::Wires;
+use cablecut::model::math::{Jacobian, PerWire, Vec2, Wrench};
+use cablecut::model::tensions::{Decomposition, SolveError, TensionLimits, TensionSolution, interval_r1, solve};
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::*;
+use common::{Rng, amax, cases, random_machine, random_pose, random_wrench};
+use nalgebra::{DMatrix, DVector, Matrix3};
+
+// ---------------------------------------------------------------- independent helpers
+
+/// ‖Jᵀτ − w‖∞ relative to the size of the terms (tensions or wrench).
+fn balance_error<const N: usize>(j: &Jacobian<N>, tau: &PerWire<N>, w: &Wrench) -> f64 {
+    let scale = amax(tau).max(w.amax()).max(1.0);
+    (j.transpose() * tau - w).amax() / scale
+}
+
+/// τ_p = J (JᵀJ)⁻¹ w (eq. 27) by nalgebra's LU, with one step of refinement.
+fn particular<const N: usize>(j: &Jacobian<N>, w: &Wrench) -> PerWire<N> {
+    let g: Matrix3<f64> = j.transpose() * j;
+    let lu = g.lu();
+    let mut y = lu.solve(w).unwrap();
+    let tau = j * y;
+    y += lu.solve(&(w - j.transpose() * tau)).unwrap();
+    j * y
+}
+
+/// For 4 wires, the null vector of Jᵀ (3×4) by cofactors: n_i = (−1)^i det(J without row i).
+fn null_vector_4(j: &Jacobian<4>) -> PerWire<4> {
+    let mut n = PerWire::<4>::zeros();
+    for i in 0..4 {
+        let rows: Vec<usize> = (0..4).filter(|&k| k != i).collect();
+        let m = Matrix3::from_fn(|r, c| j[(rows[r], c)]);
+        n[i] = if i % 2 == 0 { 1.0 } else { -1.0 } * m.determinant();
+    }
+    let n = n / n.norm();
+    if n.sum() < 0.0 { -n } else { n }
+}
+
+/// The eight inequalities τ_min ≤ τ_p,i + n_i λ ≤ τ_max (Section 3), solved for λ here.
+fn my_interval(tp: &PerWire<4>, n: &PerWire<4>, lim: &TensionLimits) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    for i in 0..4 {
+        let a = (lim.min - tp[i]) / n[i];
+        let b = (lim.max - tp[i]) / n[i];
+        lo = lo.max(a.min(b));
+        hi = hi.min(a.max(b));
+    }
+    (lo, hi)
+}
+
+/// Clarabel settings: quiet and a little tighter than the default.
+fn settings() -> DefaultSettings<f64> {
+    let mut s = DefaultSettings::default();
+    s.verbose = false;
+    s.tol_gap_abs = 1e-10;
+    s.tol_gap_rel = 1e-10;
+    s.tol_feas = 1e-10;
+    s.max_iter = 400;
+    s
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Oracle<const N: usize> {
+    Feasible(PerWire<N>),
+    Infeasible,
+    Unknown(SolverStatus),
+}
+
+/// Clarabel: min ½‖τ‖² s.t. Jᵀτ = w, τ_min ≤ τ ≤ τ_max, in units of τ_max.
+fn clarabel_qp<const N: usize>(j: &Jacobian<N>, w: &Wrench, lim: &TensionLimits) -> Oracle<N> {
+    let s = lim.max;
+    let mut rows: Vec<Vec<f64>> = (0..3).map(|r| (0..N).map(|c| j[(c, r)]).collect()).collect();
+    let mut b: Vec<f64> = (0..3).map(|r| w[r] / s).collect();
+    for i in 0..N {
+        rows.push((0..N).map(|c| if c == i { 1.0 } else { 0.0 }).collect());
+        b.push(1.0);
+    }
+    for i in 0..N {
+        rows.push((0..N).map(|c| if c == i { -1.0 } else { 0.0 }).collect());
+        b.push(-lim.min / s);
+    }
+    let a = CscMatrix::from(&rows);
+    let p = CscMatrix::identity(N);
+    let q = vec![0.0; N];
+    let cones = [ZeroConeT(3), NonnegativeConeT(2 * N)];
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings()).unwrap();
+    solver.solve();
+    match solver.solution.status {
+        SolverStatus::Solved | SolverStatus::AlmostSolved => {
+            Oracle::Feasible(PerWire::<N>::from_fn(|i, _| solver.solution.x[i] * s))
+        }
+        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => Oracle::Infeasible,
+        st => Oracle::Unknown(st),
+    }
+}
+
+/// Clarabel LP: the largest s with τ_min + s ≤ τ ≤ τ_max − s, Jᵀτ = w (N). s* > 0: feasible
+/// with slack s*; s* < 0: every balancing τ violates a bound by at least −s*. |s*| is the
+/// distance to the boundary of feasibility used as the "borderline" measure below.
+fn clarabel_margin<const N: usize>(j: &Jacobian<N>, w: &Wrench, lim: &TensionLimits) -> Option<f64> {
+    let s = lim.max;
+    let n1 = N + 1;
+    let mut rows: Vec<Vec<f64>> = (0..3).map(|r| (0..n1).map(|c| if c < N { j[(c, r)] } else { 0.0 }).collect()).collect();
+    let mut b: Vec<f64> = (0..3).map(|r| w[r] / s).collect();
+    for i in 0..N {
+        rows.push((0..n1).map(|c| if c == i || c == N { 1.0 } else { 0.0 }).collect());
+        b.push(1.0);
+        rows.push((0..n1).map(|c| if c == i { -1.0 } else if c == N { 1.0 } else { 0.0 }).collect());
+        b.push(-lim.min / s);
+    }
+    let a = CscMatrix::from(&rows);
+    let p = CscMatrix::zeros((n1, n1));
+    let mut q = vec![0.0; n1];
+    q[N] = -1.0;
+    let cones = [ZeroConeT(3), NonnegativeConeT(2 * N)];
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings()).unwrap();
+    solver.solve();
+    matches!(solver.solution.status, SolverStatus::Solved | SolverStatus::AlmostSolved).then(|| solver.solution.x[N] * s)
+}
+
+/// Largest bound violation of τ (≤ 0 inside the bounds: minus the margin).
+fn violation<const N: usize>(tau: &PerWire<N>, lim: &TensionLimits) -> f64 {
+    tau.iter().map(|&t| (lim.min - t).max(t - lim.max)).fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// Solves the small dense system G y = b (m ≤ 12) by Gaussian elimination with partial
+/// pivoting; `None` when a pivot is below 1e-12 of the largest entry (rank-deficient).
+fn gauss(mut g: [[f64; 12]; 12], mut b: [f64; 12], m: usize) -> Option<[f64; 12]> {
+    let big = (0..m).flat_map(|r| (0..m).map(move |c| (r, c))).fold(0.0f64, |x, (r, c)| x.max(g[r][c].abs()));
+    for k in 0..m {
+        let p = (k..m).max_by(|&x, &y| g[x][k].abs().total_cmp(&g[y][k].abs())).unwrap();
+        if !(g[p][k].abs() > 1e-12 * big) {
+            return None;
+        }
+        g.swap(k, p);
+        b.swap(k, p);
+        for r in k + 1..m {
+            let f = g[r][k] / g[k][k];
+            for c in k..m {
+                g[r][c] -= f * g[k][c];
+            }
+            b[r] -= f * b[k];
+        }
+    }
+    let mut y = [0.0; 12];
+    for k in (0..m).rev() {
+        let s: f64 = (k + 1..m).map(|c| g[k][c] * y[c]).sum();
+        y[k] = (b[k] - s) / g[k][k];
+    }
+    Some(y)
+}
+
+/// Brute-force active sets: every way of fixing ≤ r wires at τ_min or τ_max; the least-norm
+/// balancing τ with those fixed, τ = Aᵀ(AAᵀ)⁻¹b with A = [Jᵀ; E_S] (refined once); the
+/// feasible candidate of least norm. The optimum has ≤ r linearly independent active bounds
+/// (with the 3 rows of Jᵀ at most N), so it is among the candidates.
+fn brute_force<const N: usize>(j: &Jacobian<N>, w: &Wrench, lim: &TensionLimits) -> Option<PerWire<N>> {
+    let r = N - 3;
+    let mut best: Option<PerWire<N>> = None;
+    for code in 0..3usize.pow(N as u32) {
+        let mut rows = [[0.0; N]; 12];
+        let mut b = [0.0; 12];
+        let mut m = 3;
+        for k in 0..3 {
+            for i in 0..N {
+                rows[k][i] = j[(i, k)];
+            }
+            b[k] = w[k];
+        }
+        let mut c = code;
+        for i in 0..N {
+            if c % 3 != 0 {
+                if m == 3 + r {
+                    m = usize::MAX;
+                    break;
+                }
+                rows[m][i] = 1.0;
+                b[m] = if c % 3 == 1 { lim.min } else { lim.max };
+                m += 1;
+            }
+            c /= 3;
+        }
+        if m == usize::MAX {
+            continue;
+        }
+        let mut g = [[0.0; 12]; 12];
+        for p in 0..m {
+            for q in 0..m {
+                g[p][q] = (0..N).map(|i| rows[p][i] * rows[q][i]).sum();
+            }
+        }
+        let apply = |y: &[f64; 12]| PerWire::<N>::from_fn(|i, _| (0..m).map(|p| rows[p][i] * y[p]).sum());
+        let Some(y) = gauss(g, b, m) else { continue };
+        let mut tau = apply(&y);
+        let mut res = [0.0; 12];
+        for p in 0..m {
+            res[p] = b[p] - (0..N).map(|i| rows[p][i] * tau[i]).sum::<f64>();
+        }
+        tau += apply(&gauss(g, res, m).unwrap());
+        if violation(&tau, lim) <= 1e-10 * lim.max && best.is_none_or(|bt| tau.norm() < bt.norm()) {
+            best = Some(tau);
+        }
+    }
+    best
+}
+
+/// Polishes Clarabel's (≈1e-6 accurate) solution into an exact, certified optimum: guess the
+/// active bounds from it, solve the KKT system of the equality-constrained problem
+///   τ = J μ + ν (ν_i = 0 for free wires), Jᵀτ = w, τ_i = bound_i (active wires),
+/// and accept only if τ is within the bounds and the multipliers have the right signs
+/// (ν_i ≥ 0 at τ_min, ≤ 0 at τ_max). KKT is sufficient for this convex QP.
+fn polish<const N: usize>(j: &Jacobian<N>, w: &Wrench, lim: &TensionLimits, guess: &PerWire<N>) -> Option<PerWire<N>> {
+    let near = 1e-5 * lim.max;
+    let at: Vec<Option<f64>> = guess
+        .iter()
+        .map(|&t| if (t - lim.min).abs() <= near { Some(lim.min) } else if (lim.max - t).abs() <= near { Some(lim.max) } else { None })
+        .collect();
+    // unknowns [τ (N), μ (3)]
+    let n = N + 3;
+    let mut a = DMatrix::<f64>::zeros(n, n);
+    let mut b = DVector::<f64>::zeros(n);
+    for r in 0..3 {
+        for c in 0..N {
+            a[(r, c)] = j[(c, r)];
+        }
+        b[r] = w[r];
+    }
+    for i in 0..N {
+        a[(3 + i, i)] = 1.0;
+        match at[i] {
+            Some(v) => b[3 + i] = v,
+            None => {
+                for k in 0..3 {
+                    a[(3 + i, N + k)] = -j[(i, k)];
+                }
+            }
+        }
+    }
+    let lu = a.clone().lu();
+    let mut x = lu.solve(&b)?;
+    x += lu.solve(&(&b - &a * &x))?;
+    let tau = PerWire::<N>::from_fn(|i, _| x[i]);
+    let mu = nalgebra::Vector3::new(x[N], x[N + 1], x[N + 2]);
+    let nu = tau - j * mu;
+    let tol = 1e-9 * lim.max;
+    let ok = (0..N).all(|i| match at[i] {
+        Some(v) if v == lim.min => nu[i] >= -tol,
+        Some(_) => nu[i] <= tol,
+        None => nu[i].abs() <= tol,
+    });
+    (ok && violation(&tau, lim) <= tol && balance_error(j, &tau, w) < 1e-10).then_some(tau)
+}
+
+/// What holds for every solution, feasible or not.
+fn check_common<const N: usize>(j: &Jacobian<N>, w: &Wrench, lim: &TensionLimits, s: &TensionSolution<N>) {
+    assert!(s.tensions.iter().chain(s.particular.iter()).chain(s.lambda.iter()).all(|v| v.is_finite()), "NaN: {s:?}");
+    assert!(balance_error(j, &s.tensions, w) < 1e-9, "Jᵀτ ≠ w: {}", balance_error(j, &s.tensions, w));
+    assert!(balance_error(j, &s.particular, w) < 1e-9);
+    // margin and violation as documented
+    let want_margin = -violation(&s.tensions, lim);
+    assert!((s.margin - want_margin).abs() <= 1e-12 * lim.max, "margin {} vs {want_margin}", s.margin);
+    let bw = s.binding_wire;
+    assert!(((s.tensions[bw] - lim.min).min(lim.max - s.tensions[bw]) - s.margin).abs() <= 1e-12 * lim.max);
+    // ‖τ‖² = ‖τ_p‖² + ‖λ‖² since τ_p ⟂ N
+    let l2: f64 = s.lambda[..N - 3].iter().map(|x| x * x).sum();
+    let lhs = s.tensions.norm_squared();
+    assert!((lhs - s.particular.norm_squared() - l2).abs() <= 1e-9 * lhs.max(1.0));
+    if s.feasible {
+        assert_eq!(s.violation, 0.0);
+        let tiny = 1e-9 * lim.max;
+        assert!(s.tensions.iter().all(|&t| t >= lim.min - tiny && t <= lim.max + tiny), "{:?}", s.tensions);
+    } else {
+        assert!(s.violation > 0.0 && s.margin < 0.0 && (s.violation + s.margin).abs() < 1e-12 * lim.max, "{s:?}");
+    }
+}
+
+// ---------------------------------------------------------------- the paper's scenario
+
+#[test]
+fn paper_scenario_every_sample() {
+    let sim = Simulation::<4>::paper();
+    let p = sim.params.clone();
+    let lim = p.limits;
+    assert_eq!((lim.min, lim.max), (2.0, 70_000.0));
+    let steps = common::run(sim);
+    assert_eq!(steps.len(), 1001);
+    for st in &steps {
+        let j = Wires::at(&p.machine, &st.motion.pose).unwrap().jacobian;
+        // eq. (24): w = M ẍ − g − F_c c, recomputed.
+        let m = &p.machine;
+        let wext = st.contact.c * st.contact.force;
+        let w = Wrench::new(m.mass * st.motion.accel.x, m.mass * (st.motion.accel.y + 9.81), m.inertia * st.motion.accel.z) - wext;
+        assert!((st.required - w).amax() < 1e-9 * w.amax().max(1.0), "t = {}", st.time);
+        let s = &st.solution;
+        check_common(&j, &w, &lim, s);
+        assert!(s.feasible, "t = {}", st.time);
+        // independent closed form for r = 1
+        let tp = particular(&j, &w);
+        let n = null_vector_4(&j);
+        assert!((s.particular - tp).amax() < 1e-9 * amax(&tp).max(1.0));
+        let (lo, hi) = my_interval(&tp, &n, &lim);
+        let (glo, ghi) = s.interval.unwrap();
+        assert!(lo <= hi);
+        let sc = lo.abs().max(hi.abs()).max(1.0);
+        assert!((glo - lo).abs() < 1e-9 * sc && (ghi - hi).abs() < 1e-9 * sc, "interval ({glo},{ghi}) vs ({lo},{hi})");
+        let lam = 0f64.max(lo).min(hi);
+        let tau = tp + n * lam;
+        assert!((s.tensions - tau).amax() < 1e-9 * amax(&tau).max(1.0), "t = {}: {:?} vs {tau:?}", st.time, s.tensions);
+        // least norm by scan: no feasible λ on a fine grid gives a smaller ‖τ‖
+        let best = s.tensions.norm();
+        for k in 0..=400 {
+            let l = lo + (hi - lo) * k as f64 / 400.0;
+            let t = tp + n * l;
+            assert!(t.norm() >= best * (1.0 - 1e-12), "λ = {l} beats λ* at t = {}", st.time);
+        }
+        // the interval_r1 function on independent inputs
+        let (a, b) = interval_r1(&tp, &n, &lim);
+        assert!((a - lo).abs() < 1e-9 * sc && (b - hi).abs() < 1e-9 * sc);
+    }
+    // At rest with no cut, τ_min binds (the least-norm tensions touch the lower bound).
+    let s0 = &steps[0].solution;
+    assert!((s0.margin).abs() < 1e-9 || s0.tensions.min() > lim.min);
+}
+
+// ---------------------------------------------------------------- decomposition
+
+fn check_decomposition<const N: usize>(j: &Jacobian<N>, w: &Wrench) {
+    let d = Decomposition::new(j).unwrap();
+    let tp = d.particular(w);
+    assert!(balance_error(j, &tp, w) < 1e-12, "Jᵀτ_p ≠ w");
+    assert!((tp - particular(j, w)).amax() < 1e-9 * amax(&tp).max(1.0));
+    let r = N - 3;
+    let ns: Vec<PerWire<N>> = (0..r).map(|k| d.null_vector(k)).collect();
+    for a in 0..r {
+        assert!((j.transpose() * ns[a]).amax() < 1e-13, "JᵀN ≠ 0");
+        assert!(ns[a].dot(&tp).abs() < 1e-12 * tp.norm().max(1.0), "τ_p not ⟂ N");
+        for b in 0..r {
+            let want = if a == b { 1.0 } else { 0.0 };
+            assert!((ns[a].dot(&ns[b]) - want).abs() < 1e-13, "NᵀN ≠ I");
+        }
+    }
+    if N == 4 {
+        assert!(ns[0].sum() >= 0.0);
+    }
+}
+
+#[test]
+fn decomposition_properties() {
+    let mut rng = Rng::new(10);
+    let paper = Machine::paper();
+    for _ in 0..500 {
+        let x = common::random_paper_pose(&mut rng);
+        let j = Wires::at(&paper, &x).unwrap().jacobian;
+        check_decomposition(&j, &random_wrench(&mut rng, 1.0, 1e4));
+        let m = random_machine::<4>(&mut rng);
+        check_decomposition(&Wires::at(&m, &random_pose(&mut rng, &m)).unwrap().jacobian, &random_wrench(&mut rng, 1.0, 1e4));
+        let m = random_machine::<6>(&mut rng);
+        check_decomposition(&Wires::at(&m, &random_pose(&mut rng, &m)).unwrap().jacobian, &random_wrench(&mut rng, 1.0, 1e4));
+        let m = random_machine::<8>(&mut rng);
+        check_decomposition(&Wires::at(&m, &random_pose(&mut rng, &m)).unwrap().jacobian, &random_wrench(&mut rng, 1.0, 1e4));
+    }
+}
+
+// ---------------------------------------------------------------- randomized oracles
+
+/// Borderline tolerance. s* is the largest uniform slack, max s such that some τ with Jᵀτ = w
+/// has τ_min + s ≤ τ_i ≤ τ_max − s (Clarabel LP, `clarabel_margin`). A problem with
+/// |s*| ≤ BORDER·τ_max is within 1e-7 relative of the feasibility boundary; there a
+/// disagreement on feasibility is tolerated (and counted), anywhere else it fails.
+const BORDER: f64 = 1e-7;
+
+#[derive(Default, Debug)]
+struct Tally {
+    cases: usize,
+    feasible: usize,
+    infeasible: usize,
+    borderline_disagreements: usize,
+    oracle_wrong: usize,
+    oracle_unknown: usize,
+    max_tension_diff: f64,
+    polished: usize,
+    max_polished_diff: f64,
+}
+
+fn random_limits(rng: &mut Rng) -> TensionLimits {
+    let min = if rng.unit() < 0.3 { 0.0 } else { rng.range(0.5, 50.0) };
+    TensionLimits { min, max: rng.range(300.0, 3000.0) }
+}
+
+/// Wrench forces are log-uniform in [1 N, `reach`·τ_max], so that both verdicts are common.
+fn cross_check<const N: usize>(seed: u64, n_cases: usize, reach: f64) -> Tally {
+    let mut rng = Rng::new(seed);
+    let mut t = Tally::default();
+    let mut machine = random_machine::<N>(&mut rng);
+    for case in 0..n_cases {
+        if case % 8 == 0 {
+            machine = random_machine::<N>(&mut rng);
+        }
+        let x = random_pose(&mut rng, &machine);
+        let j = Wires::at(&machine, &x).unwrap().jacobian;
+        let lim = random_limits(&mut rng);
+        let w = random_wrench(&mut rng, 1.0, reach * lim.max);
+        let ours = solve(&j, &w, &lim).expect("non-singular");
+        check_common(&j, &w, &lim, &ours);
+        t.cases += 1;
+        if ours.feasible { t.feasible += 1 } else { t.infeasible += 1 }
+        let oracle = clarabel_qp(&j, &w, &lim);
+        let agree = match (&oracle, ours.feasible) {
+            (Oracle::Feasible(_), true) | (Oracle::Infeasible, false) => true,
+            (Oracle::Unknown(_), _) => {
+                t.oracle_unknown += 1;
+                continue;
+            }
+            _ => false,
+        };
+        if !agree {
+            // Disagreement. Ours claiming feasible is self-certified (check_common verified the
+            // bounds and Jᵀτ = w), so Clarabel erred. Ours claiming infeasible is a failure
+            // unless the problem is borderline (|s*| ≤ BORDER·τ_max) or Clarabel's "solution"
+            // itself violates the bounds by more than BORDER·τ_max (s* < −BORDER·τ_max).
+            let s = clarabel_margin(&j, &w, &lim).expect("the margin LP is always feasible");
+            if !ours.feasible {
+                assert!(
+                    s <= BORDER * lim.max,
+                    "N = {N}, case {case}: we report infeasible, but tensions with slack s* = {s} N exist \
+                     (Clarabel {oracle:?})\nJ = {j}\nw = {w}\nlimits {lim:?}"
+                );
+                if let Oracle::Feasible(tc) = oracle {
+                    assert!(s.abs() <= BORDER * lim.max || violation(&tc, &lim) > BORDER * lim.max);
+                }
+            }
+            if s.abs() <= BORDER * lim.max {
+                t.borderline_disagreements += 1;
+            } else {
+                t.oracle_wrong += 1;
+            }
+            continue;
+        }
+        match oracle {
+            Oracle::Feasible(tc) => {
+                // (b) same tensions, and ours is no longer (Clarabel may be 1e-8 outside).
+                let diff = (ours.tensions - tc).amax() / lim.max;
+                t.max_tension_diff = t.max_tension_diff.max(diff);
+                assert!(diff < 1e-5, "N = {N}, case {case}: tensions differ by {diff}·τ_max\nours {:?}\nclarabel {tc:?}", ours.tensions);
+                assert!(ours.tensions.norm() <= tc.norm() + 1e-7 * lim.max, "N = {N}, case {case}: norm");
+                // … and equal to the KKT-certified polish of Clarabel's solution to 1e-8.
+                if let Some(tk) = polish(&j, &w, &lim, &tc) {
+                    t.polished += 1;
+                    let d = (ours.tensions - tk).amax() / amax(&tk).max(1e-3 * lim.max);
+                    t.max_polished_diff = t.max_polished_diff.max(d);
+                    assert!(d < 1e-8, "N = {N}, case {case}: {d}\nours {:?}\ncertified {tk:?}", ours.tensions);
+                }
+                if N == 4 {
+                    // closed form, r = 1
+                    let j4 = Jacobian::<4>::from_fn(|r, c| j[(r, c)]);
+                    let w4 = w;
+                    let tp = particular(&j4, &w4);
+                    let n = null_vector_4(&j4);
+                    let (lo, hi) = my_interval(&tp, &n, &lim);
+                    let tau = tp + n * 0f64.max(lo).min(hi);
+                    let o4 = PerWire::<4>::from_fn(|i, _| ours.tensions[i]);
+                    assert!((o4 - tau).amax() < 1e-9 * lim.max);
+                }
+            }
+            Oracle::Infeasible => {
+                // Ours cannot have a larger margin than the best achievable one (checked on
+                // every 4th case, to save time).
+                if let Some(s) = (case % 4 == 0).then(|| clarabel_margin(&j, &w, &lim)).flatten() {
+                    assert!(s < 0.0 || s.abs() <= BORDER * lim.max);
+                    assert!(ours.margin <= s + 1e-7 * lim.max, "margin {} > best {s}", ours.margin);
+                }
+            }
+            Oracle::Unknown(_) => unreachable!(),
+        }
+    }
+    t
+}
+
+fn report<const N: usize>(t: &Tally) {
+    let (f, i) = (t.feasible as f64 / t.cases as f64, t.infeasible as f64 / t.cases as f64);
+    println!(
+        "N = {N}: {} cases, feasible {:.1} %, infeasible {:.1} %, borderline disagreements {}, Clarabel wrong {}, Clarabel unknown {}, \
+         max |τ − τ_clarabel| = {:.2e}·τ_max, KKT-certified {} with max rel. diff {:.2e}",
+        t.cases,
+        100.0 * f,
+        100.0 * i,
+        t.borderline_disagreements,
+        t.oracle_wrong,
+        t.oracle_unknown,
+        t.max_tension_diff,
+        t.polished,
+        t.max_polished_diff
+    );
+    // Neither verdict may dominate: the test must exercise both.
+    assert!(f > 0.2 && i > 0.2, "N = {N}: fractions feasible {f}, infeasible {i}");
+    assert!(t.borderline_disagreements * 1000 <= t.cases, "too many borderline cases");
+    assert!((t.oracle_unknown + t.oracle_wrong) * 100 <= t.cases, "Clarabel failed too often");
+    assert!(t.polished * 10 >= t.feasible * 9, "too few certified optima: {} of {}", t.polished, t.feasible);
+}
+
+#[test]
+fn random_cross_check_4_wires() {
+    let t = cross_check::<4>(41, cases(2000, 10000), 0.3);
+    report::<4>(&t);
+}
+
+#[test]
+fn random_cross_check_6_wires() {
+    let t = cross_check::<6>(61, cases(2000, 10000), 1.5);
+    report::<6>(&t);
+}
+
+#[test]
+fn random_cross_check_8_wires() {
+    let t = cross_check::<8>(81, cases(2000, 10000), 3.0);
+    report::<8>(&t);
+}
+
+/// N = 12 = MAX_WIRES: the solver's fixed-size workspace at its limit.
+#[test]
+fn random_cross_check_12_wires() {
+    let t = cross_check::<12>(121, cases(300, 2000), 6.0);
+    report::<12>(&t);
+}
+
+/// Right at the feasibility boundary: scale a wrench until our verdict flips (bisection on
+/// our solver), then the independent slack s* must be > 0 just inside (1 − 1e-5) and < 0
+/// just outside (1 + 1e-5): our boundary is the true one to 1e-5 relative in the wrench.
+fn boundary<const N: usize>(seed: u64, n_cases: usize) -> usize {
+    let mut rng = Rng::new(seed);
+    let mut found = 0;
+    while found < n_cases {
+        let machine = random_machine::<N>(&mut rng);
+        let x = random_pose(&mut rng, &machine);
+        let j = Wires::at(&machine, &x).unwrap().jacobian;
+        let lim = TensionLimits { min: rng.range(0.5, 50.0), max: rng.range(300.0, 3000.0) };
+        let d = random_wrench(&mut rng, 1.0, 1.0);
+        let feasible = |a: f64| solve(&j, &(d * a), &lim).unwrap().feasible;
+        let (mut lo, mut hi) = (0.0, 10.0 * lim.max);
+        // Start from a wrench feasible with slack (w = 0 needs a positive null vector).
+        if !feasible(lo) || feasible(hi) || clarabel_margin(&j, &Wrench::zeros(), &lim).unwrap() < 1e-3 * lim.max {
+            continue;
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if feasible(mid) { lo = mid } else { hi = mid }
+            if hi - lo <= 1e-12 * hi {
+                break;
+            }
+        }
+        let inside = clarabel_margin(&j, &(d * (lo * (1.0 - 1e-5))), &lim).unwrap();
+        let outside = clarabel_margin(&j, &(d * (hi * (1.0 + 1e-5))), &lim).unwrap();
+        assert!(inside > 0.0 && outside < 0.0, "N = {N}: boundary at {lo}: s* inside {inside}, outside {outside}");
+        // and our tensions at the boundary touch a bound on the inside
+        let s = solve(&j, &(d * lo), &lim).unwrap();
+        assert!(s.feasible && s.margin.abs() <= 1e-9 * lim.max, "margin {}", s.margin);
+        found += 1;
+    }
+    found
+}
+
+#[test]
+fn feasibility_boundary_matches_clarabel() {
+    assert_eq!(boundary::<4>(400, 30), 30);
+    assert_eq!(boundary::<6>(600, 30), 30);
+    assert_eq!(boundary::<8>(800, 30), 30);
+}
+
+/// (c) N = 6: brute-force active-set enumeration, agreement to 1e-8 relative.
+#[test]
+fn brute_force_active_sets_6_wires() {
+    let mut rng = Rng::new(66);
+    let (mut feas, mut infeas, mut border) = (0, 0, 0);
+    let n = cases(600, 3000);
+    let mut machine = random_machine::<6>(&mut rng);
+    for case in 0..n {
+        if case % 8 == 0 {
+            machine = random_machine::<6>(&mut rng);
+        }
+        let x = random_pose(&mut rng, &machine);
+        let j = Wires::at(&machine, &x).unwrap().jacobian;
+        let lim = random_limits(&mut rng);
+        let w = random_wrench(&mut rng, 1.0, 1.2 * lim.max);
+        let ours = solve(&j, &w, &lim).unwrap();
+        let bf = brute_force(&j, &w, &lim);
+        match (bf, ours.feasible) {
+            (Some(tb), true) => {
+                feas += 1;
+                let d = (ours.tensions - tb).amax();
+                assert!(d <= 1e-8 * amax(&tb).max(lim.max * 1e-3), "case {case}: {d}\nours {:?}\nbrute {tb:?}", ours.tensions);
+            }
+            (None, false) => infeas += 1,
+            (bf, f) => {
+                let s = clarabel_margin(&j, &w, &lim).unwrap();
+                assert!(s.abs() <= BORDER * lim.max, "case {case}: brute force {bf:?}, ours feasible = {f}, s* = {s}");
+                border += 1;
+            }
+        }
+    }
+    println!("N = 6 brute force: {n} cases, feasible {feas}, infeasible {infeas}, borderline {border}");
+    assert!(feas * 4 > n && infeas * 4 > n, "fractions: feasible {feas}, infeasible {infeas} of {n}");
+    assert!(border * 100 <= n);
+}
+
+// ---------------------------------------------------------------- infeasible and degenerate
+
+#[test]
+fn infeasible_wrench_still_balances() {
+    let m = Machine::paper();
+    let j = Wires::at(&m, &nalgebra::Vector3::new(0.1, -0.2, 0.05)).unwrap().jacobian;
+    let lim = TensionLimits { min: 2.0, max: 1000.0 };
+    for w in [Wrench::new(1e5, 0.0, 0.0), Wrench::new(0.0, -5e4, 30.0), Wrench::new(0.0, 0.0, 1e4)] {
+        let s = solve(&j, &w, &lim).unwrap();
+        assert!(!s.feasible);
+        check_common(&j, &w, &lim, &s);
+        let (lo, hi) = s.interval.unwrap();
+        assert!(lo > hi);
+    }
+    // w = 0 at the centre of the symmetric paper machine: the null vector is (1,1,1,1)/2 by
+    // symmetry, τ_p = 0, so the least-norm tensions all sit at τ_min.
+    let j0 = Wires::at(&m, &nalgebra::Vector3::zeros()).unwrap().jacobian;
+    let s = solve(&j0, &Wrench::zeros(), &lim).unwrap();
+    assert!(s.feasible && (s.tensions - PerWire::<4>::repeat(2.0)).amax() < 1e-9, "{:?}", s.tensions);
+}
+
+#[test]
+fn singular_jacobian_is_an_error() {
+    let lim = TensionLimits { min: 1.0, max: 100.0 };
+    // All wires attached at P (r_B = 0): every wire passes through P, no moment (rank 2).
+    let mut m = Machine::paper();
+    m.attach_radius = PerWire::<4>::zeros();
+    let j = Wires::at(&m, &nalgebra::Vector3::new(0.1, 0.2, 0.3)).unwrap().jacobian;
+    assert!(matches!(Decomposition::new(&j), Err(SolveError::Singular { .. })));
+    assert!(matches!(solve(&j, &Wrench::new(1.0, 2.0, 0.0), &lim), Err(SolveError::Singular { .. })));
+    // Six wires whose lines all pass through one point Q = (0.3, 0.1) of the platform.
+    let q = Vec2::new(0.3, 0.1);
+    let m6 = Machine::<6> {
+        anchors: std::array::from_fn(|i| q + Vec2::new((i as f64).cos(), (i as f64).sin()) * 2.0),
+        attach_radius: PerWire::<6>::repeat(q.norm()),
+        attach_angle: PerWire::<6>::repeat(q.y.atan2(q.x)),
+        mass: 1.0,
+        inertia: 0.01,
+        spool_radius: PerWire::<6>::repeat(0.05),
+        spool_inertia: PerWire::<6>::repeat(0.001),
+        spool_damping: PerWire::<6>::repeat(0.01),
+        gravity: 9.81,
+    };
+    let j6 = Wires::at(&m6, &nalgebra::Vector3::zeros()).unwrap().jacobian;
+    assert!(matches!(solve(&j6, &Wrench::new(1.0, 2.0, 0.0), &lim), Err(SolveError::Singular { .. })));
+    // Collinear wires: anchors on the x axis, attachments at P: rank 1.
+    let mut mc = Machine::paper();
+    mc.anchors = [Vec2::new(-1.0, 0.0), Vec2::new(1.0, 0.0), Vec2::new(2.0, 0.0), Vec2::new(-2.0, 0.0)];
+    mc.attach_radius = PerWire::<4>::zeros();
+    let jc = Wires::at(&mc, &nalgebra::Vector3::zeros()).unwrap().jacobian;
+    assert!(matches!(solve(&jc, &Wrench::new(1.0, 0.0, 0.0), &lim), Err(SolveError::Singular { .. })));
+    // Through the simulation: a ModelError::Singular.
+    let mut sim = Simulation::<4>::paper();
+    sim.params.machine.attach_radius = PerWire::<4>::zeros();
+    let tip = sim.planned_tip(0.0);
+    let e = sim.evaluate(0.0, &tip, common::PAPER_ENERGY, &Wrench::zeros()).unwrap_err();
+    assert!(matches!(e, cablecut::model::ModelError::Singular { .. }), "{e:?}");
+}
