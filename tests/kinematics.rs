@@ -38,7 +38,7 @@ fn check_jacobian<const N: usize>(m: &Machine<N>, x: &Pose) {
     // Eq. (1) row by row: [cos α, sin α, −r_B sin(φ + θ − α)], and the lengths themselves.
     let l = lengths(m, x);
     for i in 0..N {
-        let a = w.angles[i];
+        let a = w.angles()[i];
         let row = [a.cos(), a.sin(), -m.attach_radius[i] * (x.z + m.attach_angle[i] - a).sin()];
         for k in 0..3 {
             assert!((w.jacobian[(i, k)] - row[k]).abs() < 1e-12, "eq. (1) row {i} col {k}");

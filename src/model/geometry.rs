@@ -34,6 +34,11 @@ impl<const N: usize> Machine<N> {
         N - 3
     };
 
+    /// Attachment vectors r_Bi/P [cos θ_i, sin θ_i]ᵀ in the platform frame.
+    pub fn body_attachments(&self) -> [Vec2; N] {
+        std::array::from_fn(|i| unit(self.attach_angle[i]) * self.attach_radius[i])
+    }
+
     /// Attachment vector R(φ) r_Bi/P in the base frame for platform orientation φ.
     #[inline]
     pub fn attachment(&self, i: usize, phi: f64) -> Vec2 {

@@ -1,5 +1,7 @@
 //! Inverse kinematics of the wires: vectors, lengths, angles and the Jacobian of eq. (1).
 
+use nalgebra::Rotation2;
+
 use super::geometry::Machine;
 use super::math::{Jacobian, PerWire, Pose, Twist, Vec2, cross, perp};
 
@@ -12,8 +14,6 @@ pub struct Wires<const N: usize> {
     pub attachments: [Vec2; N],
     /// Wire lengths l_i = |l_i| (m).
     pub lengths: PerWire<N>,
-    /// Wire angles α_i, l_i = l_i [cos α_i, sin α_i]ᵀ (rad).
-    pub angles: PerWire<N>,
     /// Jacobian J of eq. (1); Jᵀτ is the wrench the tensions τ exert on the platform.
     pub jacobian: Jacobian<N>,
 }
@@ -22,14 +22,19 @@ impl<const N: usize> Wires<N> {
     /// Wire geometry at `pose`. `None` if a wire has zero length (B_i on A_i), where
     /// its direction α_i and so J are undefined.
     pub fn at(machine: &Machine<N>, pose: &Pose) -> Option<Self> {
+        Self::with_attachments(machine, &machine.body_attachments(), &Rotation2::new(pose.z), pose)
+    }
+
+    /// [`Wires::at`] with the platform-frame attachments `body` (from
+    /// [`Machine::body_attachments`]) and the rotation R(φ) already computed.
+    pub fn with_attachments(machine: &Machine<N>, body: &[Vec2; N], rot: &Rotation2<f64>, pose: &Pose) -> Option<Self> {
         let p = Vec2::new(pose.x, pose.y);
         let mut vectors = [Vec2::zeros(); N];
         let mut attachments = [Vec2::zeros(); N];
         let mut lengths = PerWire::<N>::zeros();
-        let mut angles = PerWire::<N>::zeros();
         let mut jacobian = Jacobian::<N>::zeros();
         for i in 0..N {
-            let b = machine.attachment(i, pose.z);
+            let b = rot * body[i];
             let l = machine.anchors[i] - p - b;
             let len = l.norm();
             if !(len > 0.0) {
@@ -39,13 +44,17 @@ impl<const N: usize> Wires<N> {
             vectors[i] = l;
             attachments[i] = b;
             lengths[i] = len;
-            angles[i] = u.y.atan2(u.x);
             // eq. (1): [c_i, s_i, −r_B sin(φ + θ_i − α_i)] = [u, b × u].
             jacobian[(i, 0)] = u.x;
             jacobian[(i, 1)] = u.y;
             jacobian[(i, 2)] = cross(&b, &u);
         }
-        Some(Self { vectors, attachments, lengths, angles, jacobian })
+        Some(Self { vectors, attachments, lengths, jacobian })
+    }
+
+    /// Wire angles α_i, l_i = l_i [cos α_i, sin α_i]ᵀ (rad), in (−π, π].
+    pub fn angles(&self) -> PerWire<N> {
+        PerWire::from_fn(|i, _| self.vectors[i].y.atan2(self.vectors[i].x))
     }
 
     /// Wire length rates l̇ = −J ẋ (eq. 1).

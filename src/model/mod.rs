@@ -34,8 +34,6 @@ pub struct Step<const N: usize> {
     pub motion: PlatformMotion,
     pub lengths: PerWire<N>,
     pub length_rates: PerWire<N>,
-    /// Wire angles α_i (rad).
-    pub wire_angles: PerWire<N>,
     /// Spool angles β, speeds β̇ and accelerations β̈ (eqs. 4, 5).
     pub spool_angles: PerWire<N>,
     pub spool_speeds: PerWire<N>,
@@ -98,12 +96,18 @@ impl<const N: usize> Default for History<N> {
 pub struct Simulation<const N: usize> {
     pub params: Params<N>,
     pub history: History<N>,
+    /// `params.machine.body_attachments()` and the (radii, angles) it was computed from, so
+    /// that a change to `params` is never answered from a stale cache.
+    body: [Vec2; N],
+    body_of: (PerWire<N>, PerWire<N>),
 }
 
 impl<const N: usize> Simulation<N> {
     pub fn new(params: Params<N>) -> Self {
         let _ = geometry::Machine::<N>::REDUNDANCY;
-        Self { params, history: History::default() }
+        let body = params.machine.body_attachments();
+        let body_of = (params.machine.attach_radius, params.machine.attach_angle);
+        Self { params, history: History::default(), body, body_of }
     }
 
     /// The tool tip of the planned path (Section 3) at time `t`.
@@ -146,9 +150,13 @@ impl<const N: usize> Simulation<N> {
         if h.count > 0 && !(t > h.last_time) {
             return Err(ModelError::TimeNotIncreasing { t, last: h.last_time });
         }
-        let (radius, angle0) = p.contact.tip_polar();
-        let motion = trajectory::platform_motion_polar(radius, angle0, tip);
-        let wires = Wires::at(&p.machine, &motion.pose).ok_or_else(|| {
+        // One rotation R(φ) serves the tool (eqs. 9–12), the wires (eq. 1) and the contact (eq. 25).
+        let rot = nalgebra::Rotation2::new(tip.phi);
+        let rc = rot * p.contact.tip_offset();
+        let motion = trajectory::platform_motion_from(&rc, tip);
+        let m = &p.machine;
+        let body = if (m.attach_radius, m.attach_angle) == self.body_of { self.body } else { m.body_attachments() };
+        let wires = Wires::with_attachments(&p.machine, &body, &rot, &motion.pose).ok_or_else(|| {
             let wire = (0..N)
                 .find(|&i| {
                     let b = p.machine.attachment(i, motion.pose.z);
@@ -158,7 +166,7 @@ impl<const N: usize> Simulation<N> {
             ModelError::ZeroLengthWire { t, wire }
         })?;
         let length_rates = wires.length_rates(&motion.twist);
-        let contact = p.contact.contact(tip, specific_energy);
+        let contact = p.contact.contact_at(tip, &rc, specific_energy);
         let required = dynamics::required_wrench(&p.machine, &motion.accel, &(contact.wrench() + external));
         if !required.iter().all(|v| v.is_finite()) {
             return Err(ModelError::NonFiniteResult { t, what: "the wrench on the platform" });
@@ -189,7 +197,6 @@ impl<const N: usize> Simulation<N> {
             motion,
             lengths: wires.lengths,
             length_rates,
-            wire_angles: wires.angles,
             spool_angles,
             spool_speeds,
             spool_accels,

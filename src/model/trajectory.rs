@@ -76,11 +76,6 @@ pub struct PlatformMotion {
 /// Platform motion for a tool-tip path (eqs. 9, 11, 12), with θ_PC2 = θ_PC2(0) + φ.
 pub fn platform_motion(tool: &Tool, tip: &ToolPath) -> PlatformMotion {
     let (r, theta0) = tool.polar();
-    platform_motion_polar(r, theta0, tip)
-}
-
-/// [`platform_motion`] with |r_C2/P| = `r` and θ_PC2(0) = `theta0` already known.
-pub fn platform_motion_polar(r: f64, theta0: f64, tip: &ToolPath) -> PlatformMotion {
     let (s, c) = (theta0 + tip.phi).sin_cos();
     let w = tip.omega;
     PlatformMotion {
@@ -94,6 +89,18 @@ pub fn platform_motion_polar(r: f64, theta0: f64, tip: &ToolPath) -> PlatformMot
             tip.acc.y - r * tip.alpha * c + r * w * w * s,
             tip.alpha,
         ),
+    }
+}
+
+/// Eqs. (9), (11), (12) with r_C2/P = r [cos θ_PC2, sin θ_PC2]ᵀ given as the base-frame
+/// vector `rc` = R(φ) r_C2/P(0), so the step needs no trigonometry of its own.
+pub fn platform_motion_from(rc: &Vec2, tip: &ToolPath) -> PlatformMotion {
+    let (w, al) = (tip.omega, tip.alpha);
+    // r sin θ = rc.y, r cos θ = rc.x
+    PlatformMotion {
+        pose: Pose::new(tip.pos.x - rc.x, tip.pos.y - rc.y, tip.phi),
+        twist: Twist::new(tip.vel.x + w * rc.y, tip.vel.y - w * rc.x, w),
+        accel: Twist::new(tip.acc.x + al * rc.y + w * w * rc.x, tip.acc.y - al * rc.x + w * w * rc.y, al),
     }
 }
 

@@ -40,13 +40,13 @@ impl Contact {
 pub struct ContactModel {
     pub workpiece: Workpiece,
     pub cutting: Cutting,
-    /// Surface slope φ_w, its unit tangent and length |W2 − W1|.
-    slope: f64,
+    /// Unit tangent of the surface and its length |W2 − W1|.
     tangent: Vec2,
     length: f64,
     /// |r_C2/P| and θ_PC2(0) of the tool (eq. 10).
     tip_radius: f64,
     tip_angle0: f64,
+    tip_offset: Vec2,
     thrust_ratio: f64,
 }
 
@@ -56,12 +56,13 @@ impl ContactModel {
         let (tip_radius, tip_angle0) = tool.polar();
         let thrust_ratio = cutting.thrust_ratio();
         let length = (workpiece.w2 - workpiece.w1).norm();
-        Self { tangent: Vec2::new(slope.cos(), slope.sin()), length, workpiece, cutting, slope, tip_radius, tip_angle0, thrust_ratio }
+        let tip_offset = tool.tip_offset();
+        Self { tangent: Vec2::new(slope.cos(), slope.sin()), length, workpiece, cutting, tip_radius, tip_angle0, tip_offset, thrust_ratio }
     }
 
-    /// |r_C2/P| and θ_PC2(0) (eq. 10).
-    pub fn tip_polar(&self) -> (f64, f64) {
-        (self.tip_radius, self.tip_angle0)
+    /// r_C2/P at φ = 0 in the platform frame (eq. 8).
+    pub fn tip_offset(&self) -> Vec2 {
+        self.tip_offset
     }
 
     /// [`Workpiece::depth_at`] with the surface's tangent and length precomputed.
@@ -75,10 +76,17 @@ impl ContactModel {
 
     /// Contact for the tip moving along `tip` with specific energy `u_t` (J/m³).
     pub fn contact(&self, tip: &ToolPath, specific_energy: f64) -> Contact {
+        let th = self.tip_angle0 + tip.phi;
+        self.contact_at(tip, &(Vec2::new(th.cos(), th.sin()) * self.tip_radius), specific_energy)
+    }
+
+    /// [`ContactModel::contact`] with r_C2/P in the base frame, `rc`, already known.
+    pub fn contact_at(&self, tip: &ToolPath, rc: &Vec2, specific_energy: f64) -> Contact {
         let Some(depth) = self.depth_at(&tip.pos) else {
             return Contact::default();
         };
-        let along = tip.vel.dot(&self.tangent);
+        let t = &self.tangent;
+        let along = tip.vel.dot(t);
         let speed = along.abs();
         if speed < MIN_CUTTING_SPEED {
             return Contact { depth, ..Contact::default() };
@@ -86,11 +94,11 @@ impl ContactModel {
         let sgn = along.signum();
         let force = self.cutting.cutting_force(depth, specific_energy);
         let k = self.thrust_ratio;
-        let (sw, cw) = (self.tangent.y, self.tangent.x);
-        let (r, th) = (self.tip_radius, self.tip_angle0 + tip.phi);
-        let (sd, cd) = (self.slope - th).sin_cos();
+        let (sw, cw) = (t.y, t.x);
+        // r cos(φ_w − θ_PC2) = t·rc and r sin(φ_w − θ_PC2) = rc × t
+        let (rcd, rsd) = (t.dot(rc), rc.x * t.y - rc.y * t.x);
         // eq. (25)
-        let c = Wrench::new(-sgn * cw - k * sw, -sgn * sw + k * cw, r * k * cd - r * sd * sgn);
+        let c = Wrench::new(-sgn * cw - k * sw, -sgn * sw + k * cw, k * rcd - rsd * sgn);
         Contact { active: true, depth, direction: sgn, speed, force, thrust: force * k, power: force * speed, c }
     }
 }
