@@ -591,8 +591,9 @@ impl Instance {
             Margin => sol.margin,
             Violation => sol.violation,
             Lambda => sol.lambda[0],
-            LambdaMin => sol.interval.map_or(0.0, |i| i.0),
-            LambdaMax => sol.interval.map_or(0.0, |i| i.1),
+            // An unbounded end of the interval reads as ±f64::MAX: outputs are always finite.
+            LambdaMin => sol.interval.map_or(0.0, |i| i.0.clamp(-f64::MAX, f64::MAX)),
+            LambdaMax => sol.interval.map_or(0.0, |i| i.1.clamp(-f64::MAX, f64::MAX)),
             Peak => o.peak.tension,
             PeakTime => o.peak.time,
             RequiredStrength => required_breaking_strength(o.peak.tension, sf),

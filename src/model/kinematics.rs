@@ -5,6 +5,9 @@ use nalgebra::Rotation2;
 use super::geometry::Machine;
 use super::math::{Jacobian, PerWire, Pose, Twist, Vec2, cross, perp};
 
+/// Wires shorter than this (m) count as zero length: their direction is round-off.
+pub const MIN_WIRE_LENGTH: f64 = 1e-9;
+
 /// The wires at one platform pose.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Wires<const N: usize> {
@@ -19,8 +22,8 @@ pub struct Wires<const N: usize> {
 }
 
 impl<const N: usize> Wires<N> {
-    /// Wire geometry at `pose`. `None` if a wire has zero length (B_i on A_i), where
-    /// its direction α_i and so J are undefined.
+    /// Wire geometry at `pose`. `None` if a wire has zero length (B_i on A_i, within
+    /// [`MIN_WIRE_LENGTH`]), where its direction α_i and so J are undefined.
     pub fn at(machine: &Machine<N>, pose: &Pose) -> Option<Self> {
         Self::with_attachments(machine, &machine.body_attachments(), &Rotation2::new(pose.z), pose)
     }
@@ -37,7 +40,7 @@ impl<const N: usize> Wires<N> {
             let b = rot * body[i];
             let l = machine.anchors[i] - p - b;
             let len = l.norm();
-            if !(len > 0.0) {
+            if !(len > MIN_WIRE_LENGTH) {
                 return None;
             }
             let u = l / len;

@@ -160,7 +160,7 @@ impl<const N: usize> Simulation<N> {
             let wire = (0..N)
                 .find(|&i| {
                     let b = p.machine.attachment(i, motion.pose.z);
-                    (p.machine.anchors[i] - Vec2::new(motion.pose.x, motion.pose.y) - b).norm() == 0.0
+                    (p.machine.anchors[i] - Vec2::new(motion.pose.x, motion.pose.y) - b).norm() <= kinematics::MIN_WIRE_LENGTH
                 })
                 .unwrap_or(0);
             ModelError::ZeroLengthWire { t, wire }
@@ -188,6 +188,11 @@ impl<const N: usize> Simulation<N> {
         let torques = dynamics::motor_torques(&p.machine, &solution.tensions, &spool_speeds, &spool_accels);
         if !solution.tensions.iter().chain(torques.iter()).all(|v| v.is_finite()) {
             return Err(ModelError::NonFiniteResult { t, what: "a wire tension or motor torque" });
+        }
+        let sol = &solution;
+        let diagnostics = [sol.margin, sol.violation, sol.interval.map_or(0.0, |i| i.0.max(-f64::MAX)), sol.interval.map_or(0.0, |i| i.1.min(f64::MAX))];
+        if !(diagnostics.iter().chain(&sol.lambda).chain(spool_accels.iter()).chain(spool_angles.iter()).all(|v| v.is_finite())) {
+            return Err(ModelError::NonFiniteResult { t, what: "a tension diagnostic or spool quantity" });
         }
         let (wire, &tension) = solution.tensions.iter().enumerate().fold((0, &f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
         let peak = if tension > h.peak.tension { Peak { tension, wire, time: t } } else { h.peak };
