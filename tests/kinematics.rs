@@ -434,3 +434,37 @@ fn contact_moment_eq_23_25_is_cross_product() {
     above.pos += Vec2::new(-sw, cw) * 0.002;
     assert!(!model.contact(&above, common::PAPER_ENERGY).active);
 }
+
+/// `Simulation::params` is public: a change to it must take effect, as it does for the
+/// machine's attachments (no stale caches). `ContactModel` keeps its inputs private, so a
+/// changed cut is a new model. These recompute eqs. (9), (17) and the depth of cut.
+#[test]
+fn changed_tool_takes_effect() {
+    let tip = cablecut::model::Simulation::<4>::paper().planned_tip(5.0);
+    // A different tool: 0.10 m at 250°, then 0.15 m turned by 40°.
+    let tool = Tool { mount_radius: 0.10, mount_angle: 250f64.to_radians(), length: 0.15, angle: 40f64.to_radians() };
+    let mut sim = cablecut::model::Simulation::<4>::paper();
+    sim.params.tool = tool.clone();
+    let st = sim.evaluate(5.0, &tip, common::PAPER_ENERGY, &cablecut::model::math::Wrench::zeros()).unwrap();
+    let want = platform_motion(&tool, &tip);
+    assert!((st.motion.pose - want.pose).amax() < 1e-12, "eq. (9) ignores params.tool: {:?} vs {:?}", st.motion.pose, want.pose);
+}
+
+#[test]
+fn changed_friction_takes_effect() {
+    let tip = cablecut::model::Simulation::<4>::paper().planned_tip(5.0);
+    let model = ContactModel::new(Workpiece::paper(), Cutting { friction: 1.0, ..Cutting::paper() }, &Tool::paper());
+    let c = model.contact(&tip, common::PAPER_ENERGY);
+    let ft = FC * (1f64.atan() - 10f64.to_radians()).tan(); // eq. (17)
+    assert!((c.thrust - ft).abs() < 1e-6, "eq. (17) ignores cutting.friction: F_t = {} vs {ft}", c.thrust);
+}
+
+#[test]
+fn changed_workpiece_takes_effect() {
+    let tip = cablecut::model::Simulation::<4>::paper().planned_tip(5.0);
+    // W2 moved up: the tip at t = 5 s is now deeper than 1 mm.
+    let model = ContactModel::new(Workpiece { w2: Vec2::new(0.5, -0.2), ..Workpiece::paper() }, Cutting::paper(), &Tool::paper());
+    let c = model.contact(&tip, common::PAPER_ENERGY);
+    let want = model.workpiece().depth_at(&tip.pos).unwrap();
+    assert!((c.depth - want).abs() < 1e-12, "depth {} vs Workpiece::depth_at {want}", c.depth);
+}

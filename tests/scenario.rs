@@ -71,7 +71,7 @@ family = "stainless"
     assert_eq!(p.machine.spool_radius.as_slice(), &[0.04, 0.05, 0.06, 0.07]);
     assert_eq!(p.family, Family::Stainless);
     assert_eq!(s.specific_energy().unwrap(), 9.3e9); // Table 1, steels 2.7–9.3 J/mm³
-    assert!(p.contact.cutting.dull_tool);
+    assert!(p.contact.cutting().dull_tool);
     let d = Scenario::default().params::<4>().unwrap();
     assert_eq!((p.tool.clone(), p.path.clone(), p.machine.anchors), (d.tool, d.path, d.machine.anchors));
 
@@ -83,7 +83,7 @@ family = "stainless"
     assert_eq!(s.specific_energy().unwrap(), 1.5e9);
     let p = s.params::<4>().unwrap();
     assert!((p.path.orientation.eval(100.0).0 - 5f64.to_radians()).abs() < 1e-15);
-    assert_eq!(p.contact.workpiece.w2, Vec2::new(0.6, -0.3));
+    assert_eq!(p.contact.workpiece().w2, Vec2::new(0.6, -0.3));
     assert_eq!(s.trajectory.phi_start_deg.deg(), 0.0);
 }
 

@@ -148,7 +148,7 @@ fn run<const N: usize>(scenario: &Scenario) -> Result<Run, Failure> {
     let input = |e: cablecut::model::ModelError| Failure::Input(e.to_string());
     let params = scenario.params::<N>().map_err(input)?;
     let u_t = scenario.specific_energy().map_err(input)?;
-    let wp = &params.contact.workpiece;
+    let wp = params.contact.workpiece();
     let pts = wp.points();
     let xy = |v: Vec2| [v.x, v.y];
     let tool = &params.tool;
@@ -159,7 +159,7 @@ fn run<const N: usize>(scenario: &Scenario) -> Result<Run, Failure> {
         tool_tip: xy(tool.tip_offset()),
         w: [xy(wp.w1), xy(wp.w2), xy(pts.w3), xy(pts.w4), xy(pts.w5), xy(pts.w6)],
     };
-    let cutting = &params.contact.cutting;
+    let cutting = params.contact.cutting();
     let cut_force = cutting.cutting_force(wp.depth, u_t);
     let thrust_force = cut_force * cutting.thrust_ratio();
     let (safety_factor, family, limits) = (params.safety_factor, params.family, params.limits);

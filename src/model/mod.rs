@@ -100,6 +100,9 @@ pub struct Simulation<const N: usize> {
     /// that a change to `params` is never answered from a stale cache.
     body: [Vec2; N],
     body_of: (PerWire<N>, PerWire<N>),
+    /// `params.tool.tip_offset()` and the tool it was computed from, likewise.
+    tip_offset: Vec2,
+    tip_of: trajectory::Tool,
 }
 
 impl<const N: usize> Simulation<N> {
@@ -107,7 +110,8 @@ impl<const N: usize> Simulation<N> {
         let _ = geometry::Machine::<N>::REDUNDANCY;
         let body = params.machine.body_attachments();
         let body_of = (params.machine.attach_radius, params.machine.attach_angle);
-        Self { params, history: History::default(), body, body_of }
+        let (tip_offset, tip_of) = (params.tool.tip_offset(), params.tool.clone());
+        Self { params, history: History::default(), body, body_of, tip_offset, tip_of }
     }
 
     /// The tool tip of the planned path (Section 3) at time `t`.
@@ -152,7 +156,8 @@ impl<const N: usize> Simulation<N> {
         }
         // One rotation R(φ) serves the tool (eqs. 9–12), the wires (eq. 1) and the contact (eq. 25).
         let rot = nalgebra::Rotation2::new(tip.phi);
-        let rc = rot * p.contact.tip_offset();
+        let offset = if p.tool == self.tip_of { self.tip_offset } else { p.tool.tip_offset() };
+        let rc = rot * offset;
         let motion = trajectory::platform_motion_from(&rc, tip);
         let m = &p.machine;
         let body = if (m.attach_radius, m.attach_angle) == self.body_of { self.body } else { m.body_attachments() };

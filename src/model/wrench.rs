@@ -35,11 +35,12 @@ impl Contact {
     }
 }
 
-/// What the contact needs, precomputed once from the scenario.
+/// What the contact needs, precomputed once from the scenario. The fields are private so
+/// that the derived values cannot go stale: to change the cut, build a new model.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ContactModel {
-    pub workpiece: Workpiece,
-    pub cutting: Cutting,
+    workpiece: Workpiece,
+    cutting: Cutting,
     /// Unit tangent of the surface and its length |W2 − W1|.
     tangent: Vec2,
     length: f64,
@@ -58,6 +59,14 @@ impl ContactModel {
         let length = (workpiece.w2 - workpiece.w1).norm();
         let tip_offset = tool.tip_offset();
         Self { tangent: Vec2::new(slope.cos(), slope.sin()), length, workpiece, cutting, tip_radius, tip_angle0, tip_offset, thrust_ratio }
+    }
+
+    pub fn workpiece(&self) -> &Workpiece {
+        &self.workpiece
+    }
+
+    pub fn cutting(&self) -> &Cutting {
+        &self.cutting
     }
 
     /// r_C2/P at φ = 0 in the platform frame (eq. 8).
