@@ -50,6 +50,12 @@ pub struct Step<const N: usize> {
     pub peak: Peak,
 }
 
+/// All finite? (x − x is 0 for finite x and NaN otherwise, so one sum tells.)
+#[inline]
+fn finite(values: &[f64]) -> bool {
+    values.iter().fold(0.0, |acc, v| acc + (v - v)) == 0.0
+}
+
 /// The largest tension seen.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Peak {
@@ -173,7 +179,7 @@ impl<const N: usize> Simulation<N> {
         let length_rates = wires.length_rates(&motion.twist);
         let contact = p.contact.contact_at(tip, &rc, specific_energy);
         let required = dynamics::required_wrench(&p.machine, &motion.accel, &(contact.wrench() + external));
-        if !required.iter().all(|v| v.is_finite()) {
+        if !finite(required.as_slice()) {
             return Err(ModelError::NonFiniteResult { t, what: "the wrench on the platform" });
         }
         let solution = tensions::solve(&wires.jacobian, &required, &p.limits).map_err(|e| match e {
@@ -191,12 +197,12 @@ impl<const N: usize> Simulation<N> {
             }
         };
         let torques = dynamics::motor_torques(&p.machine, &solution.tensions, &spool_speeds, &spool_accels);
-        if !solution.tensions.iter().chain(torques.iter()).all(|v| v.is_finite()) {
+        if !(finite(solution.tensions.as_slice()) && finite(torques.as_slice())) {
             return Err(ModelError::NonFiniteResult { t, what: "a wire tension or motor torque" });
         }
         let sol = &solution;
         let diagnostics = [sol.margin, sol.violation, sol.interval.map_or(0.0, |i| i.0.max(-f64::MAX)), sol.interval.map_or(0.0, |i| i.1.min(f64::MAX))];
-        if !(diagnostics.iter().chain(&sol.lambda).chain(spool_accels.iter()).chain(spool_angles.iter()).all(|v| v.is_finite())) {
+        if !(finite(&diagnostics) && finite(&sol.lambda) && finite(spool_accels.as_slice()) && finite(spool_angles.as_slice())) {
             return Err(ModelError::NonFiniteResult { t, what: "a tension diagnostic or spool quantity" });
         }
         let (wire, &tension) = solution.tensions.iter().enumerate().fold((0, &f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
