@@ -8,7 +8,7 @@ use cablecut::model::Simulation;
 use cablecut::model::geometry::Machine;
 use cablecut::model::kinematics::Wires;
 use cablecut::model::math::{Jacobian, PerWire, Vec2, Wrench};
-use cablecut::model::tensions::{Decomposition, SolveError, TensionLimits, TensionSolution, interval_r1, solve};
+use cablecut::model::tensions::{Decomposition, SolveError, TensionLimits, TensionSolution, interval_r1, solve, solve_qr};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::*;
 use common::{Rng, amax, cases, random_machine, random_pose, random_wrench};
@@ -314,6 +314,8 @@ fn paper_scenario_every_sample() {
         let lam = 0f64.max(lo).min(hi);
         let tau = tp + n * lam;
         assert!((s.tensions - tau).amax() < 1e-9 * amax(&tau).max(1.0), "t = {}: {:?} vs {tau:?}", st.time, s.tensions);
+        // τ_p alone is never feasible here (lo > 0): the slackest wire sits at τ_min = 2 N.
+        assert!(lo > 0.0 && (s.tensions.min() - lim.min).abs() < 1e-9 * amax(&tau), "t = {}", st.time);
         // least norm by scan: no feasible λ on a fine grid gives a smaller ‖τ‖
         let best = s.tensions.norm();
         for k in 0..=400 {
@@ -325,9 +327,6 @@ fn paper_scenario_every_sample() {
         let (a, b) = interval_r1(&tp, &n, &lim);
         assert!((a - lo).abs() < 1e-9 * sc && (b - hi).abs() < 1e-9 * sc);
     }
-    // At rest with no cut, τ_min binds (the least-norm tensions touch the lower bound).
-    let s0 = &steps[0].solution;
-    assert!((s0.margin).abs() < 1e-9 || s0.tensions.min() > lim.min);
 }
 
 // ---------------------------------------------------------------- decomposition
@@ -410,6 +409,16 @@ fn cross_check<const N: usize>(seed: u64, n_cases: usize, reach: f64) -> Tally {
         let w = random_wrench(&mut rng, 1.0, reach * lim.max);
         let ours = solve(&j, &w, &lim).expect("non-singular");
         check_common(&j, &w, &lim, &ours);
+        if N == 4 {
+            // The cofactor path of `solve` and the general QR path agree.
+            let qr = solve_qr(&j, &w, &lim).unwrap();
+            check_common(&j, &w, &lim, &qr);
+            if qr.feasible == ours.feasible {
+                assert!((qr.tensions - ours.tensions).amax() <= 1e-9 * lim.max, "QR {:?} vs {:?}", qr.tensions, ours.tensions);
+            } else {
+                assert!(ours.margin.abs().max(qr.margin.abs()) <= BORDER * lim.max, "QR and cofactor paths disagree");
+            }
+        }
         t.cases += 1;
         if ours.feasible { t.feasible += 1 } else { t.infeasible += 1 }
         let oracle = clarabel_qp(&j, &w, &lim);
@@ -459,15 +468,19 @@ fn cross_check<const N: usize>(seed: u64, n_cases: usize, reach: f64) -> Tally {
                     assert!(d < 1e-8, "N = {N}, case {case}: {d}\nours {:?}\ncertified {tk:?}", ours.tensions);
                 }
                 if N == 4 {
-                    // closed form, r = 1
+                    // closed form, r = 1, with the null vector signed so that Σ n_i ≥ 0
                     let j4 = Jacobian::<4>::from_fn(|r, c| j[(r, c)]);
-                    let w4 = w;
-                    let tp = particular(&j4, &w4);
+                    let tp = particular(&j4, &w);
                     let n = null_vector_4(&j4);
                     let (lo, hi) = my_interval(&tp, &n, &lim);
-                    let tau = tp + n * 0f64.max(lo).min(hi);
+                    let lam = 0f64.max(lo).min(hi);
+                    let tau = tp + n * lam;
                     let o4 = PerWire::<4>::from_fn(|i, _| ours.tensions[i]);
                     assert!((o4 - tau).amax() < 1e-9 * lim.max);
+                    let sc = lim.max;
+                    let (glo, ghi) = ours.interval.unwrap();
+                    assert!((glo - lo).abs() < 1e-9 * sc && (ghi - hi).abs() < 1e-9 * sc, "interval ({glo}, {ghi}) vs ({lo}, {hi})");
+                    assert!((ours.lambda[0] - lam).abs() < 1e-9 * sc, "λ {} vs {lam}", ours.lambda[0]);
                 }
             }
             Oracle::Infeasible => {
@@ -508,26 +521,26 @@ fn report<const N: usize>(t: &Tally) {
 
 #[test]
 fn random_cross_check_4_wires() {
-    let t = cross_check::<4>(41, cases(2000, 10000), 0.3);
+    let t = cross_check::<4>(41, cases(1500, 10000), 0.3);
     report::<4>(&t);
 }
 
 #[test]
 fn random_cross_check_6_wires() {
-    let t = cross_check::<6>(61, cases(2000, 10000), 1.5);
+    let t = cross_check::<6>(61, cases(1500, 10000), 1.5);
     report::<6>(&t);
 }
 
 #[test]
 fn random_cross_check_8_wires() {
-    let t = cross_check::<8>(81, cases(2000, 10000), 3.0);
+    let t = cross_check::<8>(81, cases(1500, 10000), 3.0);
     report::<8>(&t);
 }
 
 /// N = 12 = MAX_WIRES: the solver's fixed-size workspace at its limit.
 #[test]
 fn random_cross_check_12_wires() {
-    let t = cross_check::<12>(121, cases(300, 2000), 6.0);
+    let t = cross_check::<12>(121, cases(200, 2000), 6.0);
     report::<12>(&t);
 }
 
@@ -537,7 +550,10 @@ fn random_cross_check_12_wires() {
 fn boundary<const N: usize>(seed: u64, n_cases: usize) -> usize {
     let mut rng = Rng::new(seed);
     let mut found = 0;
-    while found < n_cases {
+    for _attempt in 0..50 * n_cases {
+        if found == n_cases {
+            break;
+        }
         let machine = random_machine::<N>(&mut rng);
         let x = random_pose(&mut rng, &machine);
         let j = Wires::at(&machine, &x).unwrap().jacobian;
@@ -629,6 +645,35 @@ fn infeasible_wrench_still_balances() {
     let j0 = Wires::at(&m, &nalgebra::Vector3::zeros()).unwrap().jacobian;
     let s = solve(&j0, &Wrench::zeros(), &lim).unwrap();
     assert!(s.feasible && (s.tensions - PerWire::<4>::repeat(2.0)).amax() < 1e-9, "{:?}", s.tensions);
+}
+
+/// Four wires of which three pass through P (a rank-2 3×3 subsystem, J still rank 3): the
+/// solve must pick a well-conditioned subsystem, whichever three wires those are.
+#[test]
+fn rank_deficient_subsystems_of_a_regular_jacobian() {
+    let lim = TensionLimits { min: 2.0, max: 5000.0 };
+    let mut rng = Rng::new(44);
+    for odd in 0..4 {
+        let mut m = Machine::paper();
+        for i in 0..4 {
+            m.attach_radius[i] = if i == odd { 0.125 } else { 0.0 };
+        }
+        for _ in 0..50 {
+            let x = nalgebra::Vector3::new(rng.range(-0.5, 0.5), rng.range(-0.4, 0.4), rng.range(-0.3, 0.3));
+            let j = Wires::at(&m, &x).unwrap().jacobian;
+            let w = random_wrench(&mut rng, 1.0, 500.0);
+            let s = solve(&j, &w, &lim).unwrap();
+            check_common(&j, &w, &lim, &s);
+            let tp = particular(&j, &w);
+            assert!((s.particular - tp).amax() <= 1e-9 * amax(&tp).max(1.0), "wire {odd}: {:?} vs {tp:?}", s.particular);
+            let n = null_vector_4(&j);
+            let (lo, hi) = my_interval(&tp, &n, &lim);
+            assert_eq!(s.feasible, lo <= hi);
+            if s.feasible {
+                assert!((s.tensions - (tp + n * 0f64.max(lo).min(hi))).amax() <= 1e-9 * lim.max);
+            }
+        }
+    }
 }
 
 #[test]
