@@ -35,3 +35,32 @@ fn paper_scenario_matches_library() {
     assert!(fmu.get_bool("tensions.feasible"));
     println!("{}", fmu.get_string("wire.recommended"));
 }
+
+/// FMPy's order with path.source = 1 (set inputs, step, read): every output read is a full
+/// evaluation, and tensions.peak is the largest tension among them, matching the library's
+/// peak to the extrapolation error.
+#[test]
+fn inputs_driven_run_keeps_the_peak() {
+    let fmu = Fmu::instantiate("inputs").expect("instantiate");
+    assert_eq!(fmu.set_int("path.source", 1), fmi2OK);
+    fmu.init();
+    let sim = Simulation::paper();
+    let names = ["toolPath.x", "toolPath.y", "toolPath.phi", "toolPath.vx", "toolPath.vy", "toolPath.omega", "toolPath.ax", "toolPath.ay", "toolPath.alpha"];
+    let tension: Vec<u32> = (1..=4).map(|i| fmu.vr(&format!("wire[{i}].tension"))).collect();
+    let mut seen = f64::NEG_INFINITY;
+    for k in 0..1000 {
+        let tip = sim.planned_tip(k as f64 * 0.01);
+        let values = [tip.pos.x, tip.pos.y, tip.phi, tip.vel.x, tip.vel.y, tip.omega, tip.acc.x, tip.acc.y, tip.alpha];
+        for (n, v) in names.iter().zip(values) {
+            assert_eq!(fmu.set(n, v), fmi2OK);
+        }
+        assert_eq!(fmu.step(k as f64 * 0.01, 0.01), fmi2OK);
+        let (s, t) = fmu.get_reals(&tension);
+        assert_eq!(s, fmi2OK);
+        seen = t.iter().fold(seen, |a, &b| a.max(b));
+        assert!(fmu.get("tensions.peak") >= seen, "step {k}: the peak covers every tension read");
+    }
+    let peak = fmu.get("tensions.peak");
+    assert_eq!(peak, seen, "no tension was larger than the ones read");
+    assert!((peak - 21571.28).abs() < 0.05, "{peak}");
+}

@@ -475,14 +475,37 @@ impl Instance {
                 return Err(Failure::error(format!("t + h = {t1} s is past the stopTime {stop} s")));
             }
         }
-        // The outputs in force at the step's start were computed at `t`, which matches `tc`.
-        let mut status = self.refresh().map_err(|f| self.fail_step(f))?;
-        let step0 = self.current.expect("refreshed");
-        let sim = self.sim.as_mut().expect("refreshed");
-        sim.commit(&step0);
+        // The step starts from the outputs in force at `t` (which matches `tc`). If inputs or
+        // parameters changed since they were computed and nobody read them, only the
+        // kinematics at `t` are committed: the tensions there were never observed.
+        let mut status = fmi2Status::fmi2OK;
+        let tip0 = if self.dirty && self.sim.is_some() {
+            let sim = self.sim.as_ref().expect("checked");
+            let tip0 = self.tip_now(sim);
+            if !tip0.is_finite() {
+                return Err(self.fail_step(Failure::discard(format!("t = {t} s: the tool path is not finite"))));
+            }
+            let sim = self.sim.as_mut().expect("checked");
+            // The stale outputs at `t` were observable (read after the last step): keep their peak.
+            if let Some(seen) = &self.current {
+                sim.history.peak = seen.peak;
+            }
+            if let Err(e) = sim.commit_kinematics(t, &tip0) {
+                sim.history = self.core.history;
+                return Err(self.fail_step(model_failure(&e)));
+            }
+            status = self.energy_check();
+            tip0
+        } else {
+            status = status.max(self.refresh().map_err(|f| self.fail_step(f))?);
+            let step0 = self.current.expect("refreshed");
+            self.sim.as_mut().expect("refreshed").commit(&step0);
+            step0.tip
+        };
+        let sim = self.sim.as_mut().expect("built");
         let tip = match self.core.fmu.path_source {
             PathSource::Planned => sim.planned_tip(t1),
-            _ => step0.tip.extrapolate(h),
+            _ => tip0.extrapolate(h),
         };
         let c = &self.core;
         let result = sim.evaluate(t1, &tip, c.inputs.specific_energy, &c.inputs.external);

@@ -167,15 +167,7 @@ impl<const N: usize> Simulation<N> {
         let motion = trajectory::platform_motion_from(&rc, tip);
         let m = &p.machine;
         let body = if (m.attach_radius, m.attach_angle) == self.body_of { self.body } else { m.body_attachments() };
-        let wires = Wires::with_attachments(&p.machine, &body, &rot, &motion.pose).ok_or_else(|| {
-            let wire = (0..N)
-                .find(|&i| {
-                    let b = p.machine.attachment(i, motion.pose.z);
-                    (p.machine.anchors[i] - Vec2::new(motion.pose.x, motion.pose.y) - b).norm() <= kinematics::MIN_WIRE_LENGTH
-                })
-                .unwrap_or(0);
-            ModelError::ZeroLengthWire { t, wire }
-        })?;
+        let wires = Wires::with_attachments(&p.machine, &body, &rot, &motion.pose).ok_or_else(|| self.zero_length(t, &body, &rot, &motion))?;
         let length_rates = wires.length_rates(&motion.twist);
         let contact = p.contact.contact_at(tip, &rc, specific_energy);
         let required = dynamics::required_wrench(&p.machine, &motion.accel, &(contact.wrench() + external));
@@ -236,6 +228,45 @@ impl<const N: usize> Simulation<N> {
         h.last_spool_speeds = step.spool_speeds;
         h.peak = step.peak;
         h.tips = [(step.time, step.tip.pos, step.tip.phi), h.tips[0]];
+    }
+
+    /// Commits the sample at `t` for `tip` without resolving its tensions: the history needs
+    /// only kinematics (β̇ for eq. 5, lengths, the tip for derivative estimates). The peak
+    /// keeps the samples that were evaluated in full.
+    pub fn commit_kinematics(&mut self, t: f64, tip: &ToolPath) -> Result<(), ModelError> {
+        let h = &self.history;
+        if h.count > 0 && !(t > h.last_time) {
+            return Err(ModelError::TimeNotIncreasing { t, last: h.last_time });
+        }
+        let p = &self.params;
+        let rot = nalgebra::Rotation2::new(tip.phi);
+        let offset = if p.tool == self.tip_of { self.tip_offset } else { p.tool.tip_offset() };
+        let motion = trajectory::platform_motion_from(&(rot * offset), tip);
+        let m = &p.machine;
+        let body = if (m.attach_radius, m.attach_angle) == self.body_of { self.body } else { m.body_attachments() };
+        let wires = Wires::with_attachments(m, &body, &rot, &motion.pose).ok_or_else(|| self.zero_length(t, &body, &rot, &motion))?;
+        let speeds = dynamics::spool_speeds(m, &wires.length_rates(&motion.twist));
+        if !(finite(speeds.as_slice()) && finite(wires.lengths.as_slice())) {
+            return Err(ModelError::NonFiniteResult { t, what: "a wire length or spool speed" });
+        }
+        let h = &mut self.history;
+        if h.count == 0 {
+            h.initial_lengths = wires.lengths;
+        }
+        h.count += 1;
+        h.last_time = t;
+        h.last_spool_speeds = speeds;
+        h.tips = [(t, tip.pos, tip.phi), h.tips[0]];
+        Ok(())
+    }
+
+    /// The error for a pose where some wire has zero length, naming the first such wire.
+    fn zero_length(&self, t: f64, body: &[Vec2; N], rot: &nalgebra::Rotation2<f64>, motion: &PlatformMotion) -> ModelError {
+        let p = Vec2::new(motion.pose.x, motion.pose.y);
+        let wire = (0..N)
+            .find(|&i| (self.params.machine.anchors[i] - p - rot * body[i]).norm() <= kinematics::MIN_WIRE_LENGTH)
+            .unwrap_or(0);
+        ModelError::ZeroLengthWire { t, wire }
     }
 
     /// Forgets the history: the next sample is a first one again.
