@@ -251,19 +251,39 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 // ---------------------------------------------------------------------------------------
 // Get and set
 
-/// Runs `each(instance, vr, index)` over the value references.
-fn for_each_vr(
+/// fmi2Get*: `value[k] = get(instance, vr[k])`; with nvr = 0 the arrays may be NULL.
+fn get_values<T>(
     c: fmi2Component,
     guard: &Guard,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    mut each: impl FnMut(&mut Instance, u32, usize) -> Result<(), Failure>,
+    value: *mut T,
+    get: impl Fn(&mut Instance, u32) -> Result<T, Failure>,
 ) -> fmi2Status {
     export(c, guard, |inst| {
-        // SAFETY: FMI contract: nvr value references.
-        let vrs = unsafe { slice(vr, nvr, "vr[]") }?;
-        for (k, &r) in vrs.iter().enumerate() {
-            each(inst, r, k)?;
+        // SAFETY: FMI contract: nvr value references and nvr writable values.
+        let (vrs, out) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
+        for (slot, &r) in out.iter_mut().zip(vrs) {
+            *slot = get(inst, r)?;
+        }
+        ok()
+    })
+}
+
+/// fmi2Set*: `set(instance, vr[k], value[k])`, in order, stopping at the first refusal.
+fn set_values<T: Copy>(
+    c: fmi2Component,
+    guard: &Guard,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    set: impl Fn(&mut Instance, u32, T) -> Result<(), Failure>,
+) -> fmi2Status {
+    export(c, guard, |inst| {
+        // SAFETY: FMI contract: nvr value references and nvr values.
+        let (vrs, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
+        for (&r, &v) in vrs.iter().zip(values) {
+            set(inst, r, v)?;
         }
         ok()
     })
@@ -271,83 +291,45 @@ fn for_each_vr(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
-    // SAFETY: FMI contract: nvr writable values (checked for NULL inside).
-    let mut out = unsafe { slice_mut(value, nvr, "value[]") }.ok();
-    for_each_vr(c, &masks::GET_REAL, vr, nvr, |inst, r, k| {
-        let out = out.as_mut().ok_or_else(|| Failure::error("value[] is NULL"))?;
-        out[k] = inst.get_real(r)?;
-        Ok(())
-    })
+    get_values(c, &masks::GET_REAL, vr, nvr, value, |i, r| i.get_real(r))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
-    // SAFETY: FMI contract: nvr writable values.
-    let mut out = unsafe { slice_mut(value, nvr, "value[]") }.ok();
-    for_each_vr(c, &masks::GET_INTEGER, vr, nvr, |inst, r, k| {
-        let out = out.as_mut().ok_or_else(|| Failure::error("value[] is NULL"))?;
-        out[k] = inst.get_integer(r)?;
-        Ok(())
-    })
+    get_values(c, &masks::GET_INTEGER, vr, nvr, value, |i, r| i.get_integer(r))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
-    // SAFETY: FMI contract: nvr writable values.
-    let mut out = unsafe { slice_mut(value, nvr, "value[]") }.ok();
-    for_each_vr(c, &masks::GET_BOOLEAN, vr, nvr, |inst, r, k| {
-        let out = out.as_mut().ok_or_else(|| Failure::error("value[] is NULL"))?;
-        out[k] = if inst.get_boolean(r)? { fmi2True } else { fmi2False };
-        Ok(())
-    })
+    get_values(c, &masks::GET_BOOLEAN, vr, nvr, value, |i, r| Ok(if i.get_boolean(r)? { fmi2True } else { fmi2False }))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
-    // SAFETY: FMI contract: nvr writable values.
-    let mut out = unsafe { slice_mut(value, nvr, "value[]") }.ok();
-    for_each_vr(c, &masks::GET_STRING, vr, nvr, |inst, r, k| {
-        let out = out.as_mut().ok_or_else(|| Failure::error("value[] is NULL"))?;
-        // The CStr is owned by the instance and stays valid until its next call.
-        out[k] = inst.get_string(r)?.as_ptr();
-        Ok(())
-    })
+    // The CStr is owned by the instance and stays valid until its next call.
+    get_values(c, &masks::GET_STRING, vr, nvr, value, |i, r| Ok(i.get_string(r)?.as_ptr()))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
-    // SAFETY: FMI contract: nvr values.
-    let values = unsafe { slice(value, nvr, "value[]") }.ok();
-    for_each_vr(c, &masks::SET_REAL, vr, nvr, |inst, r, k| {
-        let v = values.ok_or_else(|| Failure::error("value[] is NULL"))?[k];
-        inst.set_real(r, v)
-    })
+    set_values(c, &masks::SET_REAL, vr, nvr, value, |i, r, v| i.set_real(r, v))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
-    // SAFETY: FMI contract: nvr values.
-    let values = unsafe { slice(value, nvr, "value[]") }.ok();
-    for_each_vr(c, &masks::SET_INTEGER, vr, nvr, |inst, r, k| {
-        let v = values.ok_or_else(|| Failure::error("value[] is NULL"))?[k];
-        inst.set_integer(r, v)
-    })
+    set_values(c, &masks::SET_INTEGER, vr, nvr, value, |i, r, v| i.set_integer(r, v))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
-    // SAFETY: FMI contract: nvr values.
-    let values = unsafe { slice(value, nvr, "value[]") }.ok();
-    for_each_vr(c, &masks::SET_BOOLEAN, vr, nvr, |inst, r, k| {
-        let v = values.ok_or_else(|| Failure::error("value[] is NULL"))?[k];
-        inst.set_boolean(r, bool_arg(v))
-    })
+    set_values(c, &masks::SET_BOOLEAN, vr, nvr, value, |i, r, v| i.set_boolean(r, bool_arg(v)))
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *const fmi2String) -> fmi2Status {
-    for_each_vr(c, &masks::SET_STRING, vr, nvr, |inst, r, _| {
-        let name = inst.variable(r, super::variables::Type::String)?.name.clone();
+pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+    // CableCut has no String parameters or inputs: every String value reference is refused.
+    set_values(c, &masks::SET_STRING, vr, nvr, value, |i, r, _| {
+        let name = &i.variable(r, super::variables::Type::String)?.name;
         Err(Failure::error(format!("{name} is an output and cannot be set")))
     })
 }

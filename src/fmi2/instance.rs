@@ -633,10 +633,15 @@ impl Instance {
     }
 
     pub fn set_real(&mut self, vr: u32, v: f64) -> Result<(), Failure> {
-        let var = row(&self.table, vr, Type::Real)?;
+        self.set(vr, Type::Real, v, Core::assign_real)
+    }
+
+    /// Checks that `vr` may be set now, assigns it and applies the change.
+    fn set<T>(&mut self, vr: u32, ty: Type, v: T, assign: fn(&mut Core, &Variable, T) -> Result<(), String>) -> Result<(), Failure> {
+        let var = row(&self.table, vr, ty)?;
         check_settable(self.core.state, var)?;
         let before = self.tunable_guard(var);
-        self.core.assign_real(var, v).map_err(Failure::error)?;
+        assign(&mut self.core, var, v).map_err(Failure::error)?;
         self.changed(vr, before)
     }
 
@@ -678,11 +683,7 @@ impl Instance {
     }
 
     pub fn set_integer(&mut self, vr: u32, v: i32) -> Result<(), Failure> {
-        let var = row(&self.table, vr, Type::Integer)?;
-        check_settable(self.core.state, var)?;
-        let before = self.tunable_guard(var);
-        self.core.assign_integer(var, v).map_err(Failure::error)?;
-        self.changed(vr, before)
+        self.set(vr, Type::Integer, v, Core::assign_integer)
     }
 
     pub fn get_boolean(&mut self, vr: u32) -> Result<bool, Failure> {
@@ -698,11 +699,7 @@ impl Instance {
     }
 
     pub fn set_boolean(&mut self, vr: u32, v: bool) -> Result<(), Failure> {
-        let var = row(&self.table, vr, Type::Boolean)?;
-        check_settable(self.core.state, var)?;
-        let before = self.tunable_guard(var);
-        self.core.assign_boolean(var, v).map_err(Failure::error)?;
-        self.changed(vr, before)
+        self.set(vr, Type::Boolean, v, Core::assign_boolean)
     }
 
     /// The string stays valid until the next call on this instance.
