@@ -103,6 +103,7 @@ pub struct Core {
 
 impl Core {
     /// The value of a Real parameter or input; `None` for outputs.
+    #[inline]
     pub fn get_real(&self, key: Key) -> Option<f64> {
         use Key::*;
         let s = &self.scenario;
@@ -157,6 +158,7 @@ impl Core {
     }
 
     /// Writes a Real parameter or input; the error names the variable.
+    #[inline]
     pub fn assign_real(&mut self, var: &Variable, v: f64) -> Result<(), String> {
         use Key::*;
         if !v.is_finite() {
@@ -324,7 +326,11 @@ pub struct Instance {
     /// The model for the current parameters; `None` until first needed or after a change.
     sim: Option<Simulation<WIRES>>,
     /// Outputs at `core.time`, valid unless `dirty`.
-    current: Option<Step<WIRES>>,
+    /// Double buffer: `steps[front]` is current when `has_outputs`; a step is computed into
+    /// the other one and becomes current by flipping `front`, so no step is ever copied.
+    steps: Box<[Step<WIRES>; 2]>,
+    front: usize,
+    has_outputs: bool,
     dirty: bool,
     catalogue: Catalogue,
     rope_names: Vec<CString>,
@@ -341,7 +347,9 @@ impl Instance {
             table: table(),
             snapshots: Vec::new(),
             sim: None,
-            current: None,
+            steps: Box::new([Step::default(), Step::default()]),
+            front: 0,
+            has_outputs: false,
             dirty: true,
             catalogue,
             rope_names,
@@ -353,7 +361,7 @@ impl Instance {
     pub fn reset(&mut self) -> Outcome {
         self.core = start_core();
         self.sim = None;
-        self.current = None;
+        self.has_outputs = false;
         self.dirty = true;
         Ok(fmi2Status::fmi2OK)
     }
@@ -412,8 +420,10 @@ impl Instance {
         let sim = self.sim.as_ref().expect("built above");
         let c = &self.core;
         let tip = self.tip_now(sim);
-        let step = sim.evaluate(c.time, &tip, c.inputs.specific_energy, &c.inputs.external).map_err(|e| model_failure(&e))?;
-        self.current = Some(step);
+        let back = &mut self.steps[1 - self.front];
+        sim.evaluate_into(c.time, &tip, c.inputs.specific_energy, &c.inputs.external, back).map_err(|e| model_failure(&e))?;
+        self.front = 1 - self.front;
+        self.has_outputs = true;
         self.dirty = false;
         Ok(self.energy_check())
     }
@@ -487,8 +497,8 @@ impl Instance {
             }
             let sim = self.sim.as_mut().expect("checked");
             // The stale outputs at `t` were observable (read after the last step): keep their peak.
-            if let Some(seen) = &self.current {
-                sim.history.peak = seen.peak;
+            if self.has_outputs {
+                sim.history.peak = self.steps[self.front].peak;
             }
             if let Err(e) = sim.commit_kinematics(t, &tip0) {
                 sim.history = self.core.history;
@@ -498,8 +508,8 @@ impl Instance {
             tip0
         } else {
             status = status.max(self.refresh().map_err(|f| self.fail_step(f))?);
-            let step0 = self.current.expect("refreshed");
-            self.sim.as_mut().expect("refreshed").commit(&step0);
+            let step0 = &self.steps[self.front];
+            self.sim.as_mut().expect("refreshed").commit(step0);
             step0.tip
         };
         let sim = self.sim.as_mut().expect("built");
@@ -508,25 +518,24 @@ impl Instance {
             _ => tip0.extrapolate(h),
         };
         let c = &self.core;
-        let result = sim.evaluate(t1, &tip, c.inputs.specific_energy, &c.inputs.external);
-        let step = match result {
-            Ok(step) => step,
-            Err(e) => {
-                sim.history = self.core.history;
-                return Err(self.fail_step(model_failure(&e)));
-            }
-        };
-        if !step.solution.feasible && self.core.fmu.stop_on_infeasible {
+        let back = 1 - self.front;
+        if let Err(e) = sim.evaluate_into(t1, &tip, c.inputs.specific_energy, &c.inputs.external, &mut self.steps[back]) {
             sim.history = self.core.history;
-            return Err(self.fail_step(Failure::discard(infeasible_text(&step))));
+            return Err(self.fail_step(model_failure(&e)));
+        }
+        if !self.steps[back].solution.feasible && self.core.fmu.stop_on_infeasible {
+            sim.history = self.core.history;
+            let text = infeasible_text(&self.steps[back]);
+            return Err(self.fail_step(Failure::discard(text)));
         }
         self.core.history = sim.history;
         self.core.time = t1;
         self.core.last_successful_time = t1;
         self.core.extrapolated = (self.core.fmu.path_source != PathSource::Planned).then_some(tip);
-        self.current = Some(step);
+        self.front = back;
+        self.has_outputs = true;
         self.dirty = false;
-        status = status.max(self.report_changes(&step));
+        status = status.max(self.report_changes());
         Ok(status)
     }
 
@@ -541,7 +550,8 @@ impl Instance {
     }
 
     /// Logs the cut starting or ending and feasibility being lost or regained.
-    fn report_changes(&mut self, step: &Step<WIRES>) -> fmi2Status {
+    fn report_changes(&mut self) -> fmi2Status {
+        let step = &self.steps[self.front];
         let c = &mut self.core;
         let mut status = fmi2Status::fmi2OK;
         if step.contact.active != c.was_cutting {
@@ -566,23 +576,27 @@ impl Instance {
     /// The outputs at the current time (refreshing them if inputs or parameters changed).
     pub fn outputs(&mut self) -> Result<&Step<WIRES>, Failure> {
         self.refresh().map_err(not_discard)?;
-        Ok(self.current.as_ref().expect("refreshed"))
+        Ok(&self.steps[self.front])
     }
 
     /// The last computed outputs, if any, without recomputing (for Error and StepFailed).
+    #[inline]
     fn last_outputs(&mut self) -> Result<&Step<WIRES>, Failure> {
-        let recompute = matches!(self.core.state, s if s == States::INITIALIZATION_MODE || s == States::STEP_COMPLETE);
-        if recompute || self.current.is_none() {
+        let stale = self.dirty || self.sim.is_none();
+        let live = self.core.state == States::STEP_COMPLETE || self.core.state == States::INITIALIZATION_MODE;
+        if (stale && live) || !self.has_outputs {
             return self.outputs();
         }
-        Ok(self.current.as_ref().expect("checked"))
+        Ok(&self.steps[self.front])
     }
 
+    #[inline]
     pub fn get_real(&mut self, vr: u32) -> Result<f64, Failure> {
-        let key = row(&self.table, vr, Type::Real)?.key;
+        let var = row(&self.table, vr, Type::Real)?;
+        let key = var.key;
         use Key::*;
-        if let Some(v) = self.core.get_real(key) {
-            return Ok(v);
+        if var.causality != Causality::Output {
+            return self.core.get_real(key).ok_or_else(|| Failure::error(format!("{key:?} has no value")));
         }
         let sf = self.core.scenario.limits.safety_factor;
         let family = self.core.scenario.wire.family;
@@ -632,13 +646,22 @@ impl Instance {
         })
     }
 
+    #[inline]
     pub fn set_real(&mut self, vr: u32, v: f64) -> Result<(), Failure> {
         self.set(vr, Type::Real, v, Core::assign_real)
     }
 
     /// Checks that `vr` may be set now, assigns it and applies the change.
-    fn set<T>(&mut self, vr: u32, ty: Type, v: T, assign: fn(&mut Core, &Variable, T) -> Result<(), String>) -> Result<(), Failure> {
+    #[inline]
+    fn set<T>(&mut self, vr: u32, ty: Type, v: T, assign: impl FnOnce(&mut Core, &Variable, T) -> Result<(), String>) -> Result<(), Failure> {
         let var = row(&self.table, vr, ty)?;
+        if var.causality == Causality::Input {
+            // Inputs may be set wherever Set is allowed at all: the fast path of every step.
+            assign(&mut self.core, var, v).map_err(Failure::error)?;
+            self.core.extrapolated = None;
+            self.dirty = true;
+            return Ok(());
+        }
         check_settable(self.core.state, var)?;
         let before = self.tunable_guard(var);
         assign(&mut self.core, var, v).map_err(Failure::error)?;
@@ -686,6 +709,7 @@ impl Instance {
         self.set(vr, Type::Integer, v, Core::assign_integer)
     }
 
+    #[inline]
     pub fn get_boolean(&mut self, vr: u32) -> Result<bool, Failure> {
         let key = row(&self.table, vr, Type::Boolean)?.key;
         if let Some(v) = self.core.get_boolean(key) {
@@ -734,7 +758,7 @@ impl Instance {
     pub fn restore(&mut self, core: Core) {
         self.core = core;
         self.sim = None;
-        self.current = None;
+        self.has_outputs = false;
         self.dirty = true;
     }
 
@@ -749,6 +773,7 @@ fn describe(e: &ModelError) -> String {
 }
 
 /// The row of value reference `vr`, if it has type `ty`.
+#[inline]
 fn row(table: &[Variable], vr: u32, ty: Type) -> Result<&Variable, Failure> {
     match table.get(vr as usize) {
         Some(v) if v.ty == ty => Ok(v),

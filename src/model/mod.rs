@@ -50,6 +50,38 @@ pub struct Step<const N: usize> {
     pub peak: Peak,
 }
 
+impl<const N: usize> Default for Step<N> {
+    /// All zeros: a placeholder for [`Simulation::evaluate_into`] to fill.
+    fn default() -> Self {
+        let z = PerWire::<N>::zeros();
+        Self {
+            time: 0.0,
+            tip: ToolPath::default(),
+            motion: PlatformMotion::default(),
+            lengths: z,
+            length_rates: z,
+            spool_angles: z,
+            spool_speeds: z,
+            spool_accels: z,
+            contact: Contact::default(),
+            external: Wrench::zeros(),
+            required: Wrench::zeros(),
+            solution: TensionSolution {
+                tensions: z,
+                particular: z,
+                feasible: false,
+                lambda: [0.0; N],
+                interval: None,
+                margin: 0.0,
+                binding_wire: 0,
+                violation: 0.0,
+            },
+            torques: z,
+            peak: Peak::default(),
+        }
+    }
+}
+
 /// All finite? (x − x is 0 for finite x and NaN otherwise, so one sum tells.)
 #[inline]
 fn finite(values: &[f64]) -> bool {
@@ -155,6 +187,15 @@ impl<const N: usize> Simulation<N> {
     /// Everything at time `t` for the tool tip `tip`, specific energy `u_t` (J/m³) and an
     /// additional external wrench on the platform.
     pub fn evaluate(&self, t: f64, tip: &ToolPath, specific_energy: f64, external: &Wrench) -> Result<Step<N>, ModelError> {
+        let mut step = Step::default();
+        self.evaluate_into(t, tip, specific_energy, external, &mut step)?;
+        Ok(step)
+    }
+
+    /// [`Simulation::evaluate`] into `out`, which is left as it was on an error (saves
+    /// copying the step for callers that keep it, such as the FMU).
+    #[inline(always)]
+    pub fn evaluate_into(&self, t: f64, tip: &ToolPath, specific_energy: f64, external: &Wrench, out: &mut Step<N>) -> Result<(), ModelError> {
         let p = &self.params;
         let h = &self.history;
         if h.count > 0 && !(t > h.last_time) {
@@ -199,7 +240,7 @@ impl<const N: usize> Simulation<N> {
         }
         let (wire, &tension) = solution.tensions.iter().enumerate().fold((0, &f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
         let peak = if tension > h.peak.tension { Peak { tension, wire, time: t } } else { h.peak };
-        Ok(Step {
+        *out = Step {
             time: t,
             tip: *tip,
             motion,
@@ -214,7 +255,8 @@ impl<const N: usize> Simulation<N> {
             solution,
             torques,
             peak,
-        })
+        };
+        Ok(())
     }
 
     /// Makes `step` the latest sample of the history.
