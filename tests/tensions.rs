@@ -713,3 +713,24 @@ fn singular_jacobian_is_an_error() {
     let e = sim.evaluate(0.0, &tip, common::PAPER_ENERGY, &Wrench::zeros()).unwrap_err();
     assert!(matches!(e, cablecut::model::ModelError::Singular { .. }), "{e:?}");
 }
+
+/// τ_max = ∞ (no upper bound) through the public solver: the bound that is absent must not
+/// make every constraint look satisfied (it once set the active-set tolerance to ∞).
+#[test]
+fn infinite_upper_bound_is_no_bound() {
+    use cablecut::model::tensions::{TensionLimits, solve};
+    let mut rng = common::Rng::new(7);
+    let lim = TensionLimits { min: 2.0, max: f64::INFINITY };
+    for _ in 0..300 {
+        let m6 = common::random_machine::<6>(&mut rng);
+        let pose = nalgebra::Vector3::new(rng.range(-0.2, 0.2), rng.range(-0.2, 0.2), rng.range(-0.2, 0.2));
+        let Some(w) = cablecut::model::kinematics::Wires::at(&m6, &pose) else { continue };
+        let wrench = Wrench::new(rng.range(-50.0, 50.0), rng.range(-50.0, 50.0), rng.range(-5.0, 5.0));
+        let Ok(sol) = solve(&w.jacobian, &wrench, &lim) else { continue };
+        if sol.feasible {
+            assert!(sol.tensions.iter().all(|&t| t >= 2.0 - 1e-7), "feasible but below τ_min: {:?}", sol.tensions);
+        }
+        assert!((w.jacobian.transpose() * sol.tensions - wrench).norm() <= 1e-8 * wrench.norm().max(1.0));
+        assert!(sol.tensions.iter().all(|t| t.is_finite()));
+    }
+}

@@ -286,7 +286,9 @@ pub fn margin<const N: usize>(tau: &PerWire<N>, limits: &TensionLimits) -> (f64,
 fn closest<const N: usize>(tau_p: &PerWire<N>, basis: &[PerWire<N>], limits: &TensionLimits, lambda: &mut [f64; N]) -> Result<(), SolveError> {
     let r = basis.len();
     // Work in units of `scale` so that ε has the same meaning for every problem size.
-    let scale = tau_p.amax().max(limits.max.abs()).max(limits.min.abs()).max(1.0);
+    // Only finite bounds set the scale: τ_max = ∞ (no upper bound) must not swamp it.
+    let finite_or_zero = |x: f64| if x.is_finite() { x.abs() } else { 0.0 };
+    let scale = tau_p.amax().max(finite_or_zero(limits.max)).max(finite_or_zero(limits.min)).max(1.0);
     let sq = CLOSEST_NORM_WEIGHT.sqrt();
     let mut ldp = Ldp::new(r + N);
     // Variables y = (μ, s) with λ = μ·scale/√ε: ½‖y‖² = ½(ε‖λ/scale‖² + ‖s‖²), s_i ≥ violation_i.
@@ -339,7 +341,8 @@ impl Ldp {
     /// x = 0. `Ok(None)`: the constraints are inconsistent.
     fn solve(&self) -> Result<Option<[f64; MAX_DIM]>, SolveError> {
         let dim = self.dim;
-        let scale = self.b[..self.m].iter().fold(1.0f64, |s, b| s.max(b.abs()));
+        // Infinite b (a bound that is absent) is always met and must not set the tolerance.
+        let scale = self.b[..self.m].iter().filter(|b| b.is_finite()).fold(1.0f64, |s, b| s.max(b.abs()));
         let tol = 1e-12 * scale;
         let mut x = [0.0; MAX_DIM];
         let mut active = [0usize; MAX_DIM];
