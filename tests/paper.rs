@@ -21,7 +21,26 @@ fn scenario_defaults_are_the_papers() {
     assert_eq!(p.safety_factor, 3.0);
     assert_eq!(p.limits.min, 2.0);
     assert_eq!(p.spool_acceleration, SpoolAcceleration::BackwardDifference);
-    assert_eq!(p.machine, cablecut::model::geometry::Machine::paper());
+    // Section 3's machine, written out from the paper's text.
+    let m = &p.machine;
+    let anchors: Vec<(f64, f64)> = m.anchors.iter().map(|a| (a.x, a.y)).collect();
+    assert_eq!(anchors, [(-1.0, -0.75), (1.0, -0.75), (1.0, 0.75), (-1.0, 0.75)]);
+    let angles: Vec<f64> = m.attach_angle.iter().map(|a| (a.to_degrees() * 1e9).round() / 1e9).collect();
+    assert_eq!(angles, [225.0, 315.0, 45.0, 135.0]);
+    assert!(m.attach_radius.iter().all(|&r| r == 0.125));
+    assert_eq!((m.mass, m.inertia, m.gravity), (2.0, 0.0144, 9.81));
+    assert!(m.spool_radius.iter().all(|&r| r == 0.05));
+    assert!(m.spool_inertia.iter().all(|&i| i == 0.0008));
+    assert!(m.spool_damping.iter().all(|&c| c == 0.01));
+    let (tool, cut) = (&p.tool, p.contact.cutting());
+    assert_eq!((tool.mount_radius, tool.length), (0.12, 0.12));
+    assert!((tool.mount_angle.to_degrees() - 240.0).abs() < 1e-12 && (tool.angle.to_degrees() - 50.0).abs() < 1e-12);
+    assert_eq!((cut.width, cut.friction), (0.004, 0.5));
+    assert!((cut.rake_angle.to_degrees() - 10.0).abs() < 1e-12);
+    let w = p.contact.workpiece();
+    assert_eq!((w.w1.x, w.w1.y, w.w2.x, w.w2.y, w.depth, w.approach, w.retract), (-0.25, -0.4, 0.5, -0.3, 0.001, 0.2, 0.2));
+    // The paper() constructors are these defaults.
+    assert_eq!(*m, cablecut::model::geometry::Machine::paper());
 }
 
 #[test]

@@ -18,9 +18,10 @@ pub struct Cutting {
 pub const DULL_TOOL_FACTOR: f64 = 1.25;
 
 impl Cutting {
-    /// The paper's cut: w_c = 4 mm, μ_k = 0.5, α_r = 10° (Section 3).
+    /// The paper's cut: w_c = 4 mm, μ_k = 0.5, α_r = 10° (Section 3), as in the defaults of
+    /// [`crate::model::Scenario`].
     pub fn paper() -> Self {
-        Self { width: 0.004, friction: 0.5, rake_angle: 10f64.to_radians(), dull_tool: false }
+        crate::model::Scenario::default().params::<4>().expect("the default scenario is valid (tested)").contact.cutting().clone()
     }
 
     /// Friction angle β_f = atan μ_k (eq. 18).

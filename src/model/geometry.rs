@@ -47,24 +47,8 @@ impl<const N: usize> Machine<N> {
 }
 
 impl Machine<4> {
-    /// The paper's machine of Section 3.
+    /// The paper's machine of Section 3 (the defaults of [`crate::model::Scenario`]).
     pub fn paper() -> Self {
-        let deg = f64::to_radians;
-        Self {
-            anchors: [
-                Vec2::new(-1.0, -0.75),
-                Vec2::new(1.0, -0.75),
-                Vec2::new(1.0, 0.75),
-                Vec2::new(-1.0, 0.75),
-            ],
-            attach_radius: PerWire::repeat(0.125),
-            attach_angle: PerWire::from([deg(225.0), deg(315.0), deg(45.0), deg(135.0)]),
-            mass: 2.0,
-            inertia: 0.0144,
-            spool_radius: PerWire::repeat(0.05),
-            spool_inertia: PerWire::repeat(0.0008),
-            spool_damping: PerWire::repeat(0.01),
-            gravity: 9.81,
-        }
+        crate::model::Scenario::default().params::<4>().expect("the default scenario is valid (tested)").machine
     }
 }

@@ -16,9 +16,10 @@ pub struct Tool {
 }
 
 impl Tool {
-    /// The paper's tool: 0.12 m at 240°, then 0.12 m turned by 50° (SPEC-NOTES 2).
+    /// The paper's tool: 0.12 m at 240°, then 0.12 m turned by 50° (SPEC-NOTES 2), as in the
+    /// defaults of [`crate::model::Scenario`].
     pub fn paper() -> Self {
-        Self { mount_radius: 0.12, mount_angle: 240f64.to_radians(), length: 0.12, angle: 50f64.to_radians() }
+        crate::model::Scenario::default().params::<4>().expect("the default scenario is valid (tested)").tool
     }
 
     /// r_C2/P = r_C1/P + r_C2/C1 in the platform frame, at φ = 0 (eq. 8).
@@ -174,9 +175,9 @@ pub struct CutPoints {
 }
 
 impl Workpiece {
-    /// The paper's workpiece (Section 3).
+    /// The paper's workpiece (Section 3), as in the defaults of [`crate::model::Scenario`].
     pub fn paper() -> Self {
-        Self { w1: Vec2::new(-0.25, -0.4), w2: Vec2::new(0.5, -0.3), depth: 0.001, approach: 0.2, retract: 0.2 }
+        crate::model::Scenario::default().params::<4>().expect("the default scenario is valid (tested)").contact.workpiece().clone()
     }
 
     /// Slope φ_w of the surface from W1 to W2 (SPEC-NOTES 1).
