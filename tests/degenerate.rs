@@ -289,3 +289,18 @@ fn nothing_lost_after_error() {
     assert_eq!(f.step(0.0, 0.01), fmi2OK);
     let _: fmi2Status = f.terminate();
 }
+
+/// Found by the `state_bytes` fuzzer: a restored history with the largest sample count must
+/// keep counting without overflow (debug builds panicked; the FMU would have gone Fatal).
+#[test]
+fn history_count_saturates() {
+    let mut sim = Simulation::paper();
+    sim.history.count = u64::MAX;
+    sim.history.last_time = -1.0;
+    let tip = sim.planned_tip(0.0);
+    let step = sim.evaluate(0.0, &tip, 4e8, &Wrench::zeros()).unwrap();
+    sim.commit(&step);
+    assert_eq!(sim.history.count, u64::MAX);
+    sim.commit_kinematics(0.01, &sim.planned_tip(0.01)).unwrap();
+    assert_eq!(sim.history.count, u64::MAX);
+}

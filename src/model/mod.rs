@@ -265,7 +265,7 @@ impl<const N: usize> Simulation<N> {
         if h.count == 0 {
             h.initial_lengths = step.lengths;
         }
-        h.count += 1;
+        h.count = h.count.saturating_add(1);
         h.last_time = step.time;
         h.last_spool_speeds = step.spool_speeds;
         h.peak = step.peak;
@@ -295,7 +295,7 @@ impl<const N: usize> Simulation<N> {
         if h.count == 0 {
             h.initial_lengths = wires.lengths;
         }
-        h.count += 1;
+        h.count = h.count.saturating_add(1);
         h.last_time = t;
         h.last_spool_speeds = speeds;
         h.tips = [(t, tip.pos, tip.phi), h.tips[0]];
