@@ -198,17 +198,7 @@ impl<const N: usize> Simulation<N> {
     pub fn evaluate_into(&self, t: f64, tip: &ToolPath, specific_energy: f64, external: &Wrench, out: &mut Step<N>) -> Result<(), ModelError> {
         let p = &self.params;
         let h = &self.history;
-        if h.count > 0 && !(t > h.last_time) {
-            return Err(ModelError::TimeNotIncreasing { t, last: h.last_time });
-        }
-        // One rotation R(φ) serves the tool (eqs. 9–12), the wires (eq. 1) and the contact (eq. 25).
-        let rot = nalgebra::Rotation2::new(tip.phi);
-        let offset = if p.tool == self.tip_of { self.tip_offset } else { p.tool.tip_offset() };
-        let rc = rot * offset;
-        let motion = trajectory::platform_motion_from(&rc, tip);
-        let m = &p.machine;
-        let body = if (m.attach_radius, m.attach_angle) == self.body_of { self.body } else { m.body_attachments() };
-        let wires = Wires::with_attachments(&p.machine, &body, &rot, &motion.pose).ok_or_else(|| self.zero_length(t, &body, &rot, &motion))?;
+        let (rc, motion, wires) = self.kinematics(t, tip)?;
         let length_rates = wires.length_rates(&motion.twist);
         let contact = p.contact.contact_at(tip, &rc, specific_energy);
         let required = dynamics::required_wrench(&p.machine, &motion.accel, &(contact.wrench() + external));
@@ -276,18 +266,8 @@ impl<const N: usize> Simulation<N> {
     /// only kinematics (β̇ for eq. 5, lengths, the tip for derivative estimates). The peak
     /// keeps the samples that were evaluated in full.
     pub fn commit_kinematics(&mut self, t: f64, tip: &ToolPath) -> Result<(), ModelError> {
-        let h = &self.history;
-        if h.count > 0 && !(t > h.last_time) {
-            return Err(ModelError::TimeNotIncreasing { t, last: h.last_time });
-        }
-        let p = &self.params;
-        let rot = nalgebra::Rotation2::new(tip.phi);
-        let offset = if p.tool == self.tip_of { self.tip_offset } else { p.tool.tip_offset() };
-        let motion = trajectory::platform_motion_from(&(rot * offset), tip);
-        let m = &p.machine;
-        let body = if (m.attach_radius, m.attach_angle) == self.body_of { self.body } else { m.body_attachments() };
-        let wires = Wires::with_attachments(m, &body, &rot, &motion.pose).ok_or_else(|| self.zero_length(t, &body, &rot, &motion))?;
-        let speeds = dynamics::spool_speeds(m, &wires.length_rates(&motion.twist));
+        let (_, motion, wires) = self.kinematics(t, tip)?;
+        let speeds = dynamics::spool_speeds(&self.params.machine, &wires.length_rates(&motion.twist));
         if !(finite(speeds.as_slice()) && finite(wires.lengths.as_slice())) {
             return Err(ModelError::NonFiniteResult { t, what: "a wire length or spool speed" });
         }
@@ -300,6 +280,27 @@ impl<const N: usize> Simulation<N> {
         h.last_spool_speeds = speeds;
         h.tips = [(t, tip.pos, tip.phi), h.tips[0]];
         Ok(())
+    }
+
+    /// The sample's time check and kinematics: r_C2/P in the base frame, the platform motion
+    /// (eqs. 9–12) and the wires (eq. 1). One rotation R(φ) serves the tool, the wires and,
+    /// through r_C2/P, the contact (eq. 25); the cached platform-frame vectors are used while
+    /// the parameters they came from are unchanged.
+    #[inline(always)]
+    fn kinematics(&self, t: f64, tip: &ToolPath) -> Result<(Vec2, PlatformMotion, Wires<N>), ModelError> {
+        let h = &self.history;
+        if h.count > 0 && !(t > h.last_time) {
+            return Err(ModelError::TimeNotIncreasing { t, last: h.last_time });
+        }
+        let p = &self.params;
+        let rot = nalgebra::Rotation2::new(tip.phi);
+        let offset = if p.tool == self.tip_of { self.tip_offset } else { p.tool.tip_offset() };
+        let rc = rot * offset;
+        let motion = trajectory::platform_motion_from(&rc, tip);
+        let m = &p.machine;
+        let body = if (m.attach_radius, m.attach_angle) == self.body_of { self.body } else { m.body_attachments() };
+        let wires = Wires::with_attachments(m, &body, &rot, &motion.pose).ok_or_else(|| self.zero_length(t, &body, &rot, &motion))?;
+        Ok((rc, motion, wires))
     }
 
     /// The error for a pose where some wire has zero length, naming the first such wire.
