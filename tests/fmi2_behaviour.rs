@@ -843,3 +843,83 @@ fn exit_initialization_never_discards() {
     assert_eq!(s, fmi2Error, "{:#?}", f.messages());
     assert_eq!(f.fsm_state(), fsm::ERROR);
 }
+
+// ---------------------------------------------------------------------------------------
+// The per-step Set/Get path
+
+/// The element of `Inputs` behind each Real input: every input has its own, and together
+/// they are the whole array, so fmi2SetReal's direct path can reach every input and no two
+/// inputs share storage. Nothing else maps to an element.
+#[test]
+fn every_real_input_has_its_own_element() {
+    use cablecut::fmi2::instance::Inputs;
+    use cablecut::fmi2::variables::{Causality, Type, table};
+    let mut seen = [false; Inputs::LEN];
+    for v in table() {
+        let slot = Inputs::slot(v.key);
+        if v.causality == Causality::Input {
+            assert_eq!(v.ty, Type::Real, "{}", v.name);
+            let k = slot.unwrap_or_else(|| panic!("{} has no element", v.name));
+            assert!(!seen[k], "{} shares element {k}", v.name);
+            seen[k] = true;
+        } else {
+            assert_eq!(slot, None, "{} is not an input", v.name);
+        }
+    }
+    assert!(seen.iter().all(|&s| s), "{seen:?}");
+    assert_eq!(Inputs::slot(cablecut::fmi2::variables::Key::SpecificEnergy), Some(Inputs::ENERGY));
+}
+
+/// All 13 Real inputs set in one fmi2SetReal call read back bit for bit in one fmi2GetReal
+/// call, and the model sees them: tool.x follows toolPath.x.
+#[test]
+fn inputs_set_in_one_call_read_back_in_one_call() {
+    use cablecut::fmi2::variables::{Causality, Type, table};
+    let f = fmu("all inputs");
+    assert_eq!(f.set_int("path.source", 1), fmi2OK);
+    f.init();
+    let vrs: Vec<u32> = table().iter().filter(|v| v.causality == Causality::Input && v.ty == Type::Real).map(|v| v.vr).collect();
+    assert_eq!(vrs.len(), 13);
+    let (s, start) = f.get_reals(&vrs);
+    assert_eq!(s, fmi2OK);
+    // Distinct values near the start values (a valid pose), none equal to another.
+    let values: Vec<f64> = start.iter().enumerate().map(|(k, &x)| x + 1e-4 * (k as f64 + 1.0)).collect();
+    assert_eq!(unsafe { fmi2SetReal(f.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }, fmi2OK);
+    let (s, got) = f.get_reals(&vrs);
+    assert_eq!(s, fmi2OK);
+    for (k, (a, b)) in values.iter().zip(&got).enumerate() {
+        assert_eq!(a.to_bits(), b.to_bits(), "{}", table()[vrs[k] as usize].name);
+    }
+    // Reversed order in one call, too.
+    let rev: Vec<u32> = vrs.iter().rev().copied().collect();
+    let (_, got) = f.get_reals(&rev);
+    assert!(got.iter().rev().zip(&values).all(|(a, b)| a.to_bits() == b.to_bits()));
+    let tip_offset = f.get("tool.x") - values[0];
+    assert_eq!(f.set("toolPath.x", values[0] + 0.003), fmi2OK);
+    assert!(close(f.get("tool.x") - (values[0] + 0.003), tip_offset, 1e-12), "outputs follow the input");
+}
+
+/// One fmi2SetReal call mixing inputs and a parameter sets them in order and stops at the
+/// first refusal: the values before it are set, the ones after it are not.
+#[test]
+fn set_real_array_stops_at_the_first_refusal() {
+    let f = fmu("mixed");
+    f.drive_to(fsm::INITIALIZATION_MODE);
+    let names = ["toolPath.vx", "platform.mass", "specificEnergy", "toolPath.vy"];
+    let vrs: Vec<u32> = names.iter().map(|n| f.vr(n)).collect();
+    let before: Vec<f64> = names.iter().map(|n| f.get(n)).collect();
+    let ok = [0.01, 2.5, 3.0e9, -0.02];
+    assert_eq!(unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 4, ok.as_ptr()) }, fmi2OK);
+    for (n, x) in names.iter().zip(ok) {
+        assert_eq!(f.get(n), x, "{n}");
+    }
+    let f = fmu("mixed refusal");
+    f.drive_to(fsm::INITIALIZATION_MODE);
+    let bad = [0.01, 2.5, -1.0, -0.02];
+    assert_eq!(unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 4, bad.as_ptr()) }, fmi2Error);
+    f.assert_logged(fmi2Error, &["fmi2SetReal", "specificEnergy = -1", "negative"]);
+    assert_eq!(f.fsm_state(), fsm::ERROR);
+    // fmi2GetReal is allowed in Error (for diagnosis): inputs and parameters read as stored.
+    let got: Vec<f64> = names.iter().map(|n| f.get(n)).collect();
+    assert_eq!(got, [0.01, 2.5, before[2], before[3]], "set up to the refusal, not after it");
+}

@@ -4,28 +4,23 @@
 //!
 //! The only process-wide data is [`LIVE`], the set of live instance handles. Every export
 //! looks its handle up there before dereferencing it, so a NULL, stale (freed) or foreign
-//! pointer gets fmi2Error instead of a crash. It holds addresses only, never model state.
+//! pointer gets fmi2Error instead of a crash. It holds addresses only, never model state,
+//! and its lookups take no lock ([`Registry`]).
 
 #![allow(non_snake_case)]
 
-use std::collections::BTreeSet;
 use std::ffi::{CStr, c_char, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::Mutex;
 
 use super::GUID;
 use super::instance::{Core, Failure, Instance, Outcome};
 use super::logger::Logger;
 use super::masks::{self, Guard, States};
+use super::registry::{MAX_LIVE, Registry};
 use super::snapshot;
 use super::types::*;
 
-static LIVE: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
-
-fn live() -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
-    // A panic never happens while the lock is held; recover from poisoning regardless.
-    LIVE.lock().unwrap_or_else(|p| p.into_inner())
-}
+static LIVE: Registry = Registry::new();
 
 /// Calls the host's variadic logger with "%s" and the text as its argument.
 pub(super) fn call_logger(
@@ -43,7 +38,7 @@ pub(super) fn call_logger(
 
 /// Looks `c` up, checks the state against `guard`, runs `f` and turns its result into a status.
 fn export(c: fmi2Component, guard: &Guard, f: impl FnOnce(&mut Instance) -> Outcome) -> fmi2Status {
-    if c.is_null() || !live().contains(&(c as usize)) {
+    if !LIVE.contains(c as usize) {
         return fmi2Status::fmi2Error;
     }
     // SAFETY: c is in LIVE, so it came from Box::into_raw in fmi2Instantiate and is not yet
@@ -195,7 +190,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let inst = Box::new(Instance::new(log));
         inst.log.event("instantiated");
         let p = Box::into_raw(inst);
-        live().insert(p as usize);
+        if !LIVE.insert(p as usize) {
+            // SAFETY: p came from Box::into_raw just above and was never shared.
+            let inst = unsafe { Box::from_raw(p) };
+            inst.log.log(fmi2Status::fmi2Error, &format!("fmi2Instantiate: {MAX_LIVE} instances are live, the most one process may have"));
+            return std::ptr::null_mut();
+        }
         p as fmi2Component
     })
     .unwrap_or(std::ptr::null_mut())
@@ -204,7 +204,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     let _ = catch_unwind(|| {
-        if c.is_null() || !live().remove(&(c as usize)) {
+        if !LIVE.remove(c as usize) {
             return;
         }
         // SAFETY: c was in LIVE (now removed), so it came from Box::into_raw and is freed once.
@@ -251,87 +251,103 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 // ---------------------------------------------------------------------------------------
 // Get and set
 
-/// fmi2Get*: `value[k] = get(instance, vr[k])`; with nvr = 0 the arrays may be NULL.
+/// fmi2Get*: `get(instance, vr[], value[])`; with nvr = 0 the arrays may be NULL.
 fn get_values<T>(
     c: fmi2Component,
     guard: &Guard,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut T,
-    get: impl Fn(&mut Instance, u32) -> Result<T, Failure>,
+    get: impl FnOnce(&mut Instance, &[u32], &mut [T]) -> Result<(), Failure>,
 ) -> fmi2Status {
     export(c, guard, |inst| {
         // SAFETY: FMI contract: nvr value references and nvr writable values.
         let (vrs, out) = unsafe { (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?) };
-        for (slot, &r) in out.iter_mut().zip(vrs) {
-            *slot = get(inst, r)?;
-        }
+        get(inst, vrs, out)?;
         ok()
     })
 }
 
-/// fmi2Set*: `set(instance, vr[k], value[k])`, in order, stopping at the first refusal.
+/// fmi2Set*: `set(instance, vr[], value[])`, which sets in order and stops at the first refusal.
 fn set_values<T: Copy>(
     c: fmi2Component,
     guard: &Guard,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const T,
-    set: impl Fn(&mut Instance, u32, T) -> Result<(), Failure>,
+    set: impl FnOnce(&mut Instance, &[u32], &[T]) -> Result<(), Failure>,
 ) -> fmi2Status {
     export(c, guard, |inst| {
         // SAFETY: FMI contract: nvr value references and nvr values.
         let (vrs, values) = unsafe { (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?) };
-        for (&r, &v) in vrs.iter().zip(values) {
-            set(inst, r, v)?;
-        }
+        set(inst, vrs, values)?;
         ok()
     })
 }
 
+/// A per-value getter as a whole-array one, for the types no step reads.
+fn each<T>(get: impl Fn(&mut Instance, u32) -> Result<T, Failure>) -> impl FnOnce(&mut Instance, &[u32], &mut [T]) -> Result<(), Failure> {
+    move |inst, vrs, out| {
+        for (slot, &r) in out.iter_mut().zip(vrs) {
+            *slot = get(inst, r)?;
+        }
+        Ok(())
+    }
+}
+
+/// A per-value setter as a whole-array one.
+fn each_set<T: Copy>(set: impl Fn(&mut Instance, u32, T) -> Result<(), Failure>) -> impl FnOnce(&mut Instance, &[u32], &[T]) -> Result<(), Failure> {
+    move |inst, vrs, values| {
+        for (&r, &v) in vrs.iter().zip(values) {
+            set(inst, r, v)?;
+        }
+        Ok(())
+    }
+}
+
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
-    get_values(c, &masks::GET_REAL, vr, nvr, value, |i, r| i.get_real(r))
+    get_values(c, &masks::GET_REAL, vr, nvr, value, Instance::get_reals)
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
-    get_values(c, &masks::GET_INTEGER, vr, nvr, value, |i, r| i.get_integer(r))
+    get_values(c, &masks::GET_INTEGER, vr, nvr, value, each(|i, r| i.get_integer(r)))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
-    get_values(c, &masks::GET_BOOLEAN, vr, nvr, value, |i, r| Ok(if i.get_boolean(r)? { fmi2True } else { fmi2False }))
+    get_values(c, &masks::GET_BOOLEAN, vr, nvr, value, Instance::get_booleans)
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
     // The CStr is owned by the instance and stays valid until its next call.
-    get_values(c, &masks::GET_STRING, vr, nvr, value, |i, r| Ok(i.get_string(r)?.as_ptr()))
+    get_values(c, &masks::GET_STRING, vr, nvr, value, each(|i, r| Ok(i.get_string(r)?.as_ptr())))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
-    set_values(c, &masks::SET_REAL, vr, nvr, value, |i, r, v| i.set_real(r, v))
+    set_values(c, &masks::SET_REAL, vr, nvr, value, Instance::set_reals)
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
-    set_values(c, &masks::SET_INTEGER, vr, nvr, value, |i, r, v| i.set_integer(r, v))
+    set_values(c, &masks::SET_INTEGER, vr, nvr, value, each_set(|i, r, v| i.set_integer(r, v)))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
-    set_values(c, &masks::SET_BOOLEAN, vr, nvr, value, |i, r, v| i.set_boolean(r, bool_arg(v)))
+    set_values(c, &masks::SET_BOOLEAN, vr, nvr, value, each_set(|i, r, v| i.set_boolean(r, bool_arg(v))))
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
     // CableCut has no String parameters or inputs: every String value reference is refused.
-    set_values(c, &masks::SET_STRING, vr, nvr, value, |i, r, _| {
+    set_values(c, &masks::SET_STRING, vr, nvr, value, each_set(|i, r, _: fmi2String| {
         let name = &i.variable(r, super::variables::Type::String)?.name;
         Err(Failure::error(format!("{name} is an output and cannot be set")))
-    })
+    }))
 }
 
 // ---------------------------------------------------------------------------------------

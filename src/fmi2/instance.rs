@@ -5,7 +5,7 @@ use std::ffi::{CStr, CString};
 
 use super::logger::Logger;
 use super::masks::States;
-use super::types::fmi2Status;
+use super::types::{fmi2Boolean, fmi2False, fmi2Status, fmi2True};
 use super::variables::{Causality, Key, Type, Variability, Variable, WIRES, table};
 use crate::model::cutting::MATERIALS;
 use crate::model::math::{Vec2, Wrench};
@@ -63,12 +63,61 @@ pub enum PathSource {
     Estimated = 2,
 }
 
-/// The inputs as the host set them.
+/// The Real inputs as the host set them, one element per input variable, so that setting
+/// one is a store: [`Inputs::slot`] maps a variable's key to its element.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Inputs {
-    pub tip: ToolPath,
-    pub specific_energy: f64,
-    pub external: Wrench,
+pub struct Inputs(pub [f64; Inputs::LEN]);
+
+impl Inputs {
+    pub const LEN: usize = 13;
+    /// The element of `specificEnergy`.
+    pub const ENERGY: usize = 9;
+
+    /// The element of an input variable: the tool path's nine, u_t, the external wrench's three.
+    pub fn slot(key: Key) -> Option<usize> {
+        use Key::*;
+        Some(match key {
+            TipX => 0,
+            TipY => 1,
+            TipPhi => 2,
+            TipVx => 3,
+            TipVy => 4,
+            TipOmega => 5,
+            TipAx => 6,
+            TipAy => 7,
+            TipAlpha => 8,
+            SpecificEnergy => Self::ENERGY,
+            ExtFx => 10,
+            ExtFy => 11,
+            ExtMz => 12,
+            _ => return None,
+        })
+    }
+
+    pub fn new(tip: &ToolPath, specific_energy: f64, external: &Wrench) -> Self {
+        let t = tip;
+        let (e, w) = (specific_energy, external);
+        Self([t.pos.x, t.pos.y, t.phi, t.vel.x, t.vel.y, t.omega, t.acc.x, t.acc.y, t.alpha, e, w.x, w.y, w.z])
+    }
+
+    /// The tool path (`toolPath.*`).
+    #[inline]
+    pub fn tip(&self) -> ToolPath {
+        let a = &self.0;
+        ToolPath { pos: Vec2::new(a[0], a[1]), phi: a[2], vel: Vec2::new(a[3], a[4]), omega: a[5], acc: Vec2::new(a[6], a[7]), alpha: a[8] }
+    }
+
+    /// u_t in J/m³.
+    #[inline]
+    pub fn specific_energy(&self) -> f64 {
+        self.0[Self::ENERGY]
+    }
+
+    /// The additional external wrench (`external.*`).
+    #[inline]
+    pub fn external(&self) -> Wrench {
+        Wrench::new(self.0[10], self.0[11], self.0[12])
+    }
 }
 
 /// FMU parameters that are not part of the model's scenario.
@@ -107,7 +156,6 @@ impl Core {
     pub fn get_real(&self, key: Key) -> Option<f64> {
         use Key::*;
         let s = &self.scenario;
-        let i = &self.inputs;
         Some(match key {
             AnchorX(k) => s.machine.anchors[k][0],
             AnchorY(k) => s.machine.anchors[k][1],
@@ -140,20 +188,7 @@ impl Core {
             TensionMin => s.limits.tension_min,
             TensionMax => s.limits.tension_max,
             SafetyFactor => s.limits.safety_factor,
-            TipX => i.tip.pos.x,
-            TipY => i.tip.pos.y,
-            TipPhi => i.tip.phi,
-            TipVx => i.tip.vel.x,
-            TipVy => i.tip.vel.y,
-            TipOmega => i.tip.omega,
-            TipAx => i.tip.acc.x,
-            TipAy => i.tip.acc.y,
-            TipAlpha => i.tip.alpha,
-            SpecificEnergy => i.specific_energy,
-            ExtFx => i.external.x,
-            ExtFy => i.external.y,
-            ExtMz => i.external.z,
-            _ => return None,
+            _ => return Inputs::slot(key).map(|k| self.inputs.0[k]),
         })
     }
 
@@ -162,11 +197,10 @@ impl Core {
     pub fn assign_real(&mut self, var: &Variable, v: f64) -> Result<(), String> {
         use Key::*;
         if !v.is_finite() {
-            return Err(format!("{} = {v} rejected: the value must be finite", var.name));
+            return Err(input_refusal(var, v));
         }
         let n = WIRES;
         let s = &mut self.scenario;
-        let i = &mut self.inputs;
         match var.key {
             AnchorX(k) => s.machine.anchors[k][0] = v,
             AnchorY(k) => s.machine.anchors[k][1] = v,
@@ -199,30 +233,30 @@ impl Core {
             TensionMin => s.limits.tension_min = v,
             TensionMax => s.limits.tension_max = v,
             SafetyFactor => s.limits.safety_factor = v,
-            TipX => i.tip.pos.x = v,
-            TipY => i.tip.pos.y = v,
-            TipPhi => i.tip.phi = v,
-            TipVx => i.tip.vel.x = v,
-            TipVy => i.tip.vel.y = v,
-            TipOmega => i.tip.omega = v,
-            TipAx => i.tip.acc.x = v,
-            TipAy => i.tip.acc.y = v,
-            TipAlpha => i.tip.alpha = v,
-            SpecificEnergy => {
-                if v < 0.0 {
-                    return Err(format!("specificEnergy = {v} rejected: it cannot be negative"));
-                }
-                if v != i.specific_energy {
-                    self.energy_warned = false;
-                }
-                i.specific_energy = v;
-            }
-            ExtFx => i.external.x = v,
-            ExtFy => i.external.y = v,
-            ExtMz => i.external.z = v,
-            _ => return Err(format!("{} cannot be set", var.name)),
+            _ => match Inputs::slot(var.key) {
+                Some(k) if self.assign_input(k, v) => {}
+                _ => return Err(input_refusal(var, v)),
+            },
         }
         Ok(())
+    }
+
+    /// Writes element `k` of the inputs: the path of every step, so it only answers whether
+    /// `v` was taken; [`input_refusal`] says why not.
+    #[inline(always)]
+    pub fn assign_input(&mut self, k: usize, v: f64) -> bool {
+        if k == Inputs::ENERGY {
+            if !(v >= 0.0 && v.is_finite()) {
+                return false;
+            }
+            if v != self.inputs.0[k] {
+                self.energy_warned = false;
+            }
+        } else if !v.is_finite() {
+            return false;
+        }
+        self.inputs.0[k] = v;
+        true
     }
 
     pub fn get_integer(&self, key: Key) -> Option<i32> {
@@ -254,7 +288,7 @@ impl Core {
                 self.scenario.material.name = if k == 0 { "custom".into() } else { MATERIALS[k - 1].key.into() };
                 if k == 0 {
                     // The FMU takes u_t from its input; the scenario only needs a valid value.
-                    self.scenario.material.specific_energy = EnergySpec::Value(self.inputs.specific_energy * 1e-9);
+                    self.scenario.material.specific_energy = EnergySpec::Value(self.inputs.specific_energy() * 1e-9);
                 }
                 self.energy_warned = false;
             }
@@ -299,11 +333,11 @@ fn start_core() -> Core {
         time: 0.0,
         start_time: 0.0,
         stop_time: None,
-        inputs: Inputs {
-            tip: ToolPath { vel: Vec2::zeros(), acc: Vec2::zeros(), ..sim.planned_tip(scenario.trajectory.start_time) },
-            specific_energy: scenario.specific_energy().expect("default energy is valid"),
-            external: Wrench::zeros(),
-        },
+        inputs: Inputs::new(
+            &ToolPath { vel: Vec2::zeros(), acc: Vec2::zeros(), ..sim.planned_tip(scenario.trajectory.start_time) },
+            scenario.specific_energy().expect("default energy is valid"),
+            &Wrench::zeros(),
+        ),
         scenario,
         fmu: FmuParams { path_source: PathSource::Planned, material: 1, stop_on_infeasible: false },
         extrapolated: None,
@@ -316,11 +350,36 @@ fn start_core() -> Core {
     }
 }
 
+/// How fmi2SetReal and fmi2GetReal reach a value reference without its table row: a Real
+/// input's element of [`Inputs`], a Real output's key, or neither (the general path).
+#[derive(Clone, Copy, Debug)]
+enum Fast {
+    Input(u8),
+    Output(Key),
+    General,
+}
+
+impl Fast {
+    /// Derived from the table: one entry per value reference.
+    fn of(table: &[Variable]) -> Box<[Fast]> {
+        table
+            .iter()
+            .map(|v| match (v.ty, v.causality, Inputs::slot(v.key)) {
+                (Type::Real, Causality::Input, Some(k)) => Fast::Input(k as u8),
+                (Type::Real, Causality::Output, _) => Fast::Output(v.key),
+                _ => Fast::General,
+            })
+            .collect()
+    }
+}
+
 /// One instance.
 pub struct Instance {
     pub core: Core,
     pub log: Logger,
     pub table: Vec<Variable>,
+    /// `table` by value reference, for the values every step sets and gets.
+    fast: Box<[Fast]>,
     /// Addresses of the FMU states (fmi2GetFMUstate) this instance owns; `ffi` manages them.
     pub snapshots: Vec<usize>,
     /// The model for the current parameters; `None` until first needed or after a change.
@@ -341,10 +400,12 @@ impl Instance {
     pub fn new(log: Logger) -> Self {
         let catalogue = Catalogue::builtin();
         let rope_names = catalogue.ropes.iter().map(|r| CString::new(r.describe()).unwrap_or_default()).collect();
+        let table = table();
         Self {
             core: start_core(),
             log,
-            table: table(),
+            fast: Fast::of(&table),
+            table,
             snapshots: Vec::new(),
             sim: None,
             steps: Box::new([Step::default(), Step::default()]),
@@ -421,7 +482,7 @@ impl Instance {
         let c = &self.core;
         let tip = self.tip_now(sim);
         let back = &mut self.steps[1 - self.front];
-        sim.evaluate_into(c.time, &tip, c.inputs.specific_energy, &c.inputs.external, back).map_err(|e| model_failure(&e))?;
+        sim.evaluate_into(c.time, &tip, c.inputs.specific_energy(), &c.inputs.external(), back).map_err(|e| model_failure(&e))?;
         self.front = 1 - self.front;
         self.has_outputs = true;
         self.dirty = false;
@@ -434,8 +495,11 @@ impl Instance {
         match (c.fmu.path_source, c.extrapolated) {
             (PathSource::Planned, _) => sim.planned_tip(c.time),
             (_, Some(tip)) => tip,
-            (PathSource::Inputs, None) => c.inputs.tip,
-            (PathSource::Estimated, None) => sim.estimate_tip(c.time, c.inputs.tip.pos, c.inputs.tip.phi),
+            (PathSource::Inputs, None) => c.inputs.tip(),
+            (PathSource::Estimated, None) => {
+                let tip = c.inputs.tip();
+                sim.estimate_tip(c.time, tip.pos, tip.phi)
+            }
         }
     }
 
@@ -445,7 +509,7 @@ impl Instance {
         let Some(m) = (c.fmu.material >= 1).then(|| MATERIALS.get(c.fmu.material as usize - 1)).flatten() else {
             return fmi2Status::fmi2OK;
         };
-        let u = c.inputs.specific_energy;
+        let u = c.inputs.specific_energy();
         let inside = u >= m.min_energy * (1.0 - 1e-12) && u <= m.max_energy * (1.0 + 1e-12);
         if inside || c.energy_warned {
             return fmi2Status::fmi2OK;
@@ -519,7 +583,7 @@ impl Instance {
         };
         let c = &self.core;
         let back = 1 - self.front;
-        if let Err(e) = sim.evaluate_into(t1, &tip, c.inputs.specific_energy, &c.inputs.external, &mut self.steps[back]) {
+        if let Err(e) = sim.evaluate_into(t1, &tip, c.inputs.specific_energy(), &c.inputs.external(), &mut self.steps[back]) {
             sim.history = self.core.history;
             return Err(self.fail_step(model_failure(&e)));
         }
@@ -590,17 +654,33 @@ impl Instance {
         Ok(&self.steps[self.front])
     }
 
-    #[inline]
-    pub fn get_real(&mut self, vr: u32) -> Result<f64, Failure> {
-        let var = row(&self.table, vr, Type::Real)?;
-        let key = var.key;
-        use Key::*;
-        if var.causality != Causality::Output {
-            return self.core.get_real(key).ok_or_else(|| Failure::error(format!("{key:?} has no value")));
+    /// fmi2GetReal: `out[k]` = the value of `vrs[k]`. Outputs are brought up to date once
+    /// per call, at the first output asked for.
+    pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), Failure> {
+        let mut fresh = false;
+        for (slot, &vr) in out.iter_mut().zip(vrs) {
+            *slot = match self.fast.get(vr as usize) {
+                Some(&Fast::Output(key)) => {
+                    if !fresh {
+                        self.last_outputs()?;
+                        fresh = true;
+                    }
+                    self.output_real(key)?
+                }
+                _ => {
+                    let key = row(&self.table, vr, Type::Real)?.key;
+                    self.core.get_real(key).ok_or_else(|| not_of_type(key, Type::Real))?
+                }
+            };
         }
-        let sf = self.core.scenario.limits.safety_factor;
-        let family = self.core.scenario.wire.family;
-        let o = self.last_outputs()?;
+        Ok(())
+    }
+
+    /// A Real output of the current outputs (`last_outputs` has been called).
+    #[inline]
+    fn output_real(&self, key: Key) -> Result<f64, Failure> {
+        use Key::*;
+        let o = &self.steps[self.front];
         let sol = &o.solution;
         Ok(match key {
             Tension(k) => sol.tensions[k],
@@ -633,35 +713,41 @@ impl Instance {
             LambdaMax => sol.interval.map_or(0.0, |i| i.1.clamp(-f64::MAX, f64::MAX)),
             Peak => o.peak.tension,
             PeakTime => o.peak.time,
-            RequiredStrength => required_breaking_strength(o.peak.tension, sf),
+            RequiredStrength => required_breaking_strength(o.peak.tension, self.core.scenario.limits.safety_factor),
             RecommendedDiameter | RecommendedStrength => {
-                let need = required_breaking_strength(o.peak.tension, sf);
-                match self.catalogue.select(need, family) {
+                let need = required_breaking_strength(o.peak.tension, self.core.scenario.limits.safety_factor);
+                match self.catalogue.select(need, self.core.scenario.wire.family) {
                     Some(r) if key == RecommendedDiameter => r.diameter,
                     Some(r) => r.breaking_strength,
                     None => 0.0,
                 }
             }
-            _ => return Err(Failure::error(format!("{key:?} is not a Real variable"))),
+            _ => return Err(not_of_type(key, Type::Real)),
         })
     }
 
-    #[inline]
-    pub fn set_real(&mut self, vr: u32, v: f64) -> Result<(), Failure> {
-        self.set(vr, Type::Real, v, Core::assign_real)
+    /// fmi2SetReal: `vrs[k]` = `values[k]` in order, stopping at the first refusal.
+    pub fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
+        for (&vr, &v) in vrs.iter().zip(values) {
+            match self.fast.get(vr as usize) {
+                // Inputs may be set wherever Set is allowed at all: the path of every step.
+                Some(&Fast::Input(k)) => {
+                    if !self.core.assign_input(k as usize, v) {
+                        return Err(Failure::error(input_refusal(&self.table[vr as usize], v)));
+                    }
+                    self.core.extrapolated = None;
+                    self.dirty = true;
+                }
+                _ => self.set(vr, Type::Real, v, Core::assign_real)?,
+            }
+        }
+        Ok(())
     }
 
     /// Checks that `vr` may be set now, assigns it and applies the change.
     #[inline]
     fn set<T>(&mut self, vr: u32, ty: Type, v: T, assign: impl FnOnce(&mut Core, &Variable, T) -> Result<(), String>) -> Result<(), Failure> {
         let var = row(&self.table, vr, ty)?;
-        if var.causality == Causality::Input {
-            // Inputs may be set wherever Set is allowed at all: the fast path of every step.
-            assign(&mut self.core, var, v).map_err(Failure::error)?;
-            self.core.extrapolated = None;
-            self.dirty = true;
-            return Ok(());
-        }
         check_settable(self.core.state, var)?;
         let before = self.tunable_guard(var);
         assign(&mut self.core, var, v).map_err(Failure::error)?;
@@ -709,17 +795,18 @@ impl Instance {
         self.set(vr, Type::Integer, v, Core::assign_integer)
     }
 
-    #[inline]
-    pub fn get_boolean(&mut self, vr: u32) -> Result<bool, Failure> {
-        let key = row(&self.table, vr, Type::Boolean)?.key;
-        if let Some(v) = self.core.get_boolean(key) {
-            return Ok(v);
+    /// fmi2GetBoolean, as [`Instance::get_reals`].
+    pub fn get_booleans(&mut self, vrs: &[u32], out: &mut [fmi2Boolean]) -> Result<(), Failure> {
+        for (slot, &vr) in out.iter_mut().zip(vrs) {
+            let key = row(&self.table, vr, Type::Boolean)?.key;
+            let v = match key {
+                Key::CutActive => self.last_outputs()?.contact.active,
+                Key::Feasible => self.last_outputs()?.solution.feasible,
+                _ => self.core.get_boolean(key).ok_or_else(|| not_of_type(key, Type::Boolean))?,
+            };
+            *slot = if v { fmi2True } else { fmi2False };
         }
-        Ok(match key {
-            Key::CutActive => self.last_outputs()?.contact.active,
-            Key::Feasible => self.last_outputs()?.solution.feasible,
-            _ => return Err(Failure::error(format!("{key:?} is not a Boolean variable"))),
-        })
+        Ok(())
     }
 
     pub fn set_boolean(&mut self, vr: u32, v: bool) -> Result<(), Failure> {
@@ -762,6 +849,24 @@ impl Instance {
         self.dirty = true;
     }
 
+}
+
+/// A key that has no value of type `ty` (the table and the matches disagree: a bug).
+#[cold]
+fn not_of_type(key: Key, ty: Type) -> Failure {
+    Failure::error(format!("{key:?} is not a {} variable with a value", ty.xml()))
+}
+
+/// Why a Real value was refused by [`Core::assign_real`] or [`Core::assign_input`].
+#[cold]
+fn input_refusal(var: &Variable, v: f64) -> String {
+    if !v.is_finite() {
+        format!("{} = {v} rejected: the value must be finite", var.name)
+    } else if Inputs::slot(var.key) == Some(Inputs::ENERGY) {
+        format!("{} = {v} rejected: it cannot be negative", var.name)
+    } else {
+        format!("{} cannot be set", var.name)
+    }
 }
 
 /// A scenario error in FMI terms: "invalid parameter spool[2].radius: …".

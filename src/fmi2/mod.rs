@@ -9,6 +9,7 @@ pub mod ffi;
 pub mod instance;
 pub mod logger;
 pub mod masks;
+pub mod registry;
 pub mod snapshot;
 pub mod types;
 pub mod variables;
