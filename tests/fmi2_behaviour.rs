@@ -923,3 +923,34 @@ fn set_real_array_stops_at_the_first_refusal() {
     let got: Vec<f64> = names.iter().map(|n| f.get(n)).collect();
     assert_eq!(got, [0.01, 2.5, before[2], before[3]], "set up to the refusal, not after it");
 }
+
+/// Scenario errors name FMI variables through the table's `field` column: each field is set
+/// by one variable, every parameter the scenario validates has one, and a field with parts
+/// names all of them.
+#[test]
+fn scenario_fields_map_to_fmi_names() {
+    use cablecut::fmi2::instance::fmi_name;
+    use cablecut::fmi2::variables::{Causality, table};
+    let t = table();
+    let mut fields: Vec<&str> = t.iter().filter_map(|v| v.field.as_deref()).collect();
+    let n = fields.len();
+    fields.sort();
+    fields.dedup();
+    assert_eq!(fields.len(), n, "a scenario field set by two variables");
+    let without: Vec<&str> = t.iter().filter(|v| v.causality == Causality::Parameter && v.field.is_none()).map(|v| v.name.as_str()).collect();
+    assert_eq!(without, ["path.source", "tensions.stopOnInfeasible"], "only the FMU's own parameters have no scenario field");
+    for (path, name) in [
+        ("spools.radius[2]", "spool[2].radius"),
+        ("machine.anchors[4].y", "anchor[4].y"),
+        ("machine.attachment_angles_deg[1]", "attachment[1].angle"),
+        ("tool.mount_radius", "tool.mountRadius"),
+        ("cut.rake_angle_deg", "cut.rakeAngle"),
+        ("trajectory.duration", "path.duration"),
+        ("limits.safety_factor", "wire.safetyFactor"),
+        ("material.specific_energy", "specificEnergy"),
+        ("workpiece.w2", "workpiece.W2.x, workpiece.W2.y"),
+        ("simulation.dt", "simulation.dt"),
+    ] {
+        assert_eq!(fmi_name(&t, path), name, "{path}");
+    }
+}

@@ -469,7 +469,7 @@ impl Instance {
     /// Recomputes the outputs at `core.time` if anything changed since.
     pub fn refresh(&mut self) -> Outcome {
         if self.sim.is_none() {
-            let params = self.core.scenario.params::<WIRES>().map_err(|e| Failure::error(describe(&e)))?;
+            let params = self.core.scenario.params::<WIRES>().map_err(|e| Failure::error(describe(&self.table, &e)))?;
             let mut sim = Simulation::new(params);
             sim.history = self.core.history;
             self.sim = Some(sim);
@@ -770,7 +770,7 @@ impl Instance {
             if let Some(old) = before {
                 if let Err(e) = self.core.scenario.params::<WIRES>() {
                     self.core.scenario = old;
-                    return Err(Failure::error(format!("{} refused: {}", var.name, describe(&e))));
+                    return Err(Failure::error(format!("{} refused: {}", var.name, describe(&self.table, &e))));
                 }
             }
             self.sim = None;
@@ -870,9 +870,9 @@ fn input_refusal(var: &Variable, v: f64) -> String {
 }
 
 /// A scenario error in FMI terms: "invalid parameter spool[2].radius: …".
-fn describe(e: &ModelError) -> String {
+fn describe(table: &[Variable], e: &ModelError) -> String {
     match e {
-        ModelError::InvalidParameter { name, reason } => format!("invalid parameter {}: {reason}", fmi_parameter_name(name)),
+        ModelError::InvalidParameter { name, reason } => format!("invalid parameter {}: {reason}", fmi_name(table, name)),
         e => e.to_string(),
     }
 }
@@ -918,41 +918,17 @@ fn infeasible_text(step: &Step<WIRES>) -> String {
 }
 
 
-/// The FMI name of a scenario field path, e.g. `spools.radius[2]` → `spool[2].radius`.
-pub fn fmi_parameter_name(path: &str) -> String {
-    let (head, i, tail) = match path.split_once('[') {
-        Some((h, rest)) => {
-            let (n, t) = rest.split_once(']').unwrap_or((rest, ""));
-            (h, n, t)
-        }
-        None => (path, "", ""),
-    };
-    match head {
-        "machine.anchors" => format!("anchor[{i}]{tail}"),
-        "machine.attachment_radius" => format!("attachment[{i}].radius"),
-        "machine.attachment_angles_deg" => format!("attachment[{i}].angle"),
-        "machine.gravity" => "gravity".into(),
-        "spools.radius" | "spools.inertia" | "spools.damping" => format!("spool[{i}].{}", &head["spools.".len()..]),
-        "tool.mount_radius" => "tool.mountRadius".into(),
-        "tool.mount_angle_deg" => "tool.mountAngle".into(),
-        "tool.angle_deg" => "tool.angle".into(),
-        "workpiece.w1" | "workpiece.w2" => {
-            let w = if head.ends_with('1') { "W1" } else { "W2" };
-            match i {
-                "0" => format!("workpiece.{w}.x"),
-                "1" => format!("workpiece.{w}.y"),
-                _ => format!("workpiece.{w}"),
-            }
-        }
-        "cut.rake_angle_deg" => "cut.rakeAngle".into(),
-        "trajectory.start_time" => "path.startTime".into(),
-        "trajectory.duration" => "path.duration".into(),
-        "trajectory.phi_start_deg" => "path.phiStart".into(),
-        "trajectory.phi_end_deg" => "path.phiEnd".into(),
-        "limits.tension_min" => "tension.min".into(),
-        "limits.tension_max" => "tension.max".into(),
-        "limits.safety_factor" => "wire.safetyFactor".into(),
-        "material.specific_energy" => "specificEnergy".into(),
-        _ => path.into(),
+/// The FMI name of a scenario field path, from the table's `field` column:
+/// `spools.radius[2]` → `spool[2].radius`; a field with parts (`workpiece.w2`) names all of
+/// them; a path no variable sets stays as it is.
+pub fn fmi_name(table: &[Variable], path: &str) -> String {
+    if let Some(v) = table.iter().find(|v| v.field.as_deref() == Some(path)) {
+        return v.name.clone();
     }
+    let parts: Vec<&str> = table
+        .iter()
+        .filter(|v| v.field.as_deref().and_then(|f| f.strip_prefix(path)).is_some_and(|rest| rest.starts_with(['[', '.'])))
+        .map(|v| v.name.as_str())
+        .collect();
+    if parts.is_empty() { path.into() } else { parts.join(", ") }
 }

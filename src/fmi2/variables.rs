@@ -271,6 +271,9 @@ pub struct Variable {
     pub max: Option<f64>,
     pub description: String,
     pub key: Key,
+    /// The scenario field it sets, as `Scenario::validate` names it (`spools.radius[2]`), so
+    /// that a scenario error can name the FMI variable.
+    pub field: Option<String>,
     /// For outputs: the inputs they depend on.
     pub deps: Option<Deps>,
 }
@@ -290,7 +293,7 @@ impl Builder {
     #[allow(clippy::too_many_arguments)]
     fn push(&mut self, name: String, ty: Type, causality: Causality, variability: Variability, unit: Unit, key: Key, description: String, deps: Option<Deps>) -> &mut Variable {
         let vr = self.rows.len() as u32;
-        self.rows.push(Variable { name, vr, ty, causality, variability, unit, display: None, min: None, max: None, description, key, deps });
+        self.rows.push(Variable { name, vr, ty, causality, variability, unit, display: None, min: None, max: None, description, key, field: None, deps });
         self.rows.last_mut().unwrap()
     }
     fn param(&mut self, name: impl Into<String>, unit: Unit, key: Key, text: impl Into<String>) -> &mut Variable {
@@ -329,6 +332,10 @@ impl Variable {
         self.display = Some(display);
         self
     }
+    fn field(&mut self, path: impl Into<String>) -> &mut Self {
+        self.field = Some(path.into());
+        self
+    }
 }
 
 /// The variables of CableCut.fmu, in ModelVariables order; `vr` is the row index.
@@ -338,53 +345,53 @@ pub fn table() -> Vec<Variable> {
     let mut t = Builder { rows: Vec::with_capacity(160) };
     for i in 0..WIRES {
         let w = i + 1;
-        t.param(format!("anchor[{w}].x"), M, AnchorX(i), format!("x of anchor A{w}, a_{w} (Section 2.1)"));
-        t.param(format!("anchor[{w}].y"), M, AnchorY(i), format!("y of anchor A{w}"));
+        t.param(format!("anchor[{w}].x"), M, AnchorX(i), format!("x of anchor A{w}, a_{w} (Section 2.1)")).field(format!("machine.anchors[{w}].x"));
+        t.param(format!("anchor[{w}].y"), M, AnchorY(i), format!("y of anchor A{w}")).field(format!("machine.anchors[{w}].y"));
     }
     for i in 0..WIRES {
         let w = i + 1;
-        t.param(format!("attachment[{w}].radius"), M, AttachRadius(i), format!("r_B{w}/P: distance of attachment B{w} from P")).min(0.0);
-        t.param(format!("attachment[{w}].angle"), Rad, AttachAngle(i), format!("theta_{w}: orientation of r_B{w}/P in the platform frame")).show("deg");
+        t.param(format!("attachment[{w}].radius"), M, AttachRadius(i), format!("r_B{w}/P: distance of attachment B{w} from P")).min(0.0).field(format!("machine.attachment_radius[{w}]"));
+        t.param(format!("attachment[{w}].angle"), Rad, AttachAngle(i), format!("theta_{w}: orientation of r_B{w}/P in the platform frame")).show("deg").field(format!("machine.attachment_angles_deg[{w}]"));
     }
-    t.param("platform.mass", Kg, PlatformMass, "m: platform mass (eq. 2)").min(0.0);
-    t.param("platform.inertia", KgM2, PlatformInertia, "I_z: platform moment of inertia about P (eq. 2)").min(0.0);
+    t.param("platform.mass", Kg, PlatformMass, "m: platform mass (eq. 2)").min(0.0).field("platform.mass");
+    t.param("platform.inertia", KgM2, PlatformInertia, "I_z: platform moment of inertia about P (eq. 2)").min(0.0).field("platform.inertia");
     for i in 0..WIRES {
         let w = i + 1;
-        t.param(format!("spool[{w}].radius"), M, SpoolRadius(i), format!("r_p{w}: spool radius (eq. 3)")).min(0.0);
-        t.param(format!("spool[{w}].inertia"), KgM2, SpoolInertia(i), format!("I_p{w}: spool moment of inertia (eq. 3)")).min(0.0);
-        t.param(format!("spool[{w}].damping"), NMS, SpoolDamping(i), format!("c_m{w}: viscous damping at motor shaft {w} (eq. 3)")).min(0.0);
+        t.param(format!("spool[{w}].radius"), M, SpoolRadius(i), format!("r_p{w}: spool radius (eq. 3)")).min(0.0).field(format!("spools.radius[{w}]"));
+        t.param(format!("spool[{w}].inertia"), KgM2, SpoolInertia(i), format!("I_p{w}: spool moment of inertia (eq. 3)")).min(0.0).field(format!("spools.inertia[{w}]"));
+        t.param(format!("spool[{w}].damping"), NMS, SpoolDamping(i), format!("c_m{w}: viscous damping at motor shaft {w} (eq. 3)")).min(0.0).field(format!("spools.damping[{w}]"));
     }
-    t.param("gravity", MPerS2, Gravity, "g, acting along -Y (eq. 2)");
-    t.param("tool.mountRadius", M, ToolMountRadius, "|r_C1/P|: distance of the tool mount C1 from P").min(0.0);
-    t.param("tool.mountAngle", Rad, ToolMountAngle, "theta_c1: orientation of r_C1/P in the platform frame").show("deg");
-    t.param("tool.length", M, ToolLength, "|r_C2/C1|: tool length from C1 to the tip C2").min(0.0);
-    t.param("tool.angle", Rad, ToolAngle, "theta_c2: orientation of r_C2/C1 from the direction of r_C1/P").show("deg");
-    t.param("workpiece.W1.x", M, W1X, "x of W1, start of the surface to cut (Figure 5)");
-    t.param("workpiece.W1.y", M, W1Y, "y of W1");
-    t.param("workpiece.W2.x", M, W2X, "x of W2, end of the surface to cut");
-    t.param("workpiece.W2.y", M, W2Y, "y of W2");
-    t.param("cut.depth", M, CutDepth, "d_ct: depth of cut of the planned path (eq. 13)").min(0.0).show("mm");
-    t.param("cut.width", M, CutWidth, "w_c: width of cut (eq. 21)").min(0.0).show("mm").tunable();
-    t.param("cut.approach", M, CutApproach, "r_W5/W3: approach distance before the cut (eq. 14)").min(0.0);
-    t.param("cut.retract", M, CutRetract, "r_W6/W4: retract distance after the cut (eq. 15)").min(0.0);
-    t.param("cut.friction", One, Friction, "mu_k: chip-tool friction coefficient (eq. 18)").min(0.0).tunable();
-    t.param("cut.rakeAngle", Rad, RakeAngle, "alpha_r: rake angle (eq. 17)").show("deg").tunable();
+    t.param("gravity", MPerS2, Gravity, "g, acting along -Y (eq. 2)").field("machine.gravity");
+    t.param("tool.mountRadius", M, ToolMountRadius, "|r_C1/P|: distance of the tool mount C1 from P").min(0.0).field("tool.mount_radius");
+    t.param("tool.mountAngle", Rad, ToolMountAngle, "theta_c1: orientation of r_C1/P in the platform frame").show("deg").field("tool.mount_angle_deg");
+    t.param("tool.length", M, ToolLength, "|r_C2/C1|: tool length from C1 to the tip C2").min(0.0).field("tool.length");
+    t.param("tool.angle", Rad, ToolAngle, "theta_c2: orientation of r_C2/C1 from the direction of r_C1/P").show("deg").field("tool.angle_deg");
+    t.param("workpiece.W1.x", M, W1X, "x of W1, start of the surface to cut (Figure 5)").field("workpiece.w1[0]");
+    t.param("workpiece.W1.y", M, W1Y, "y of W1").field("workpiece.w1[1]");
+    t.param("workpiece.W2.x", M, W2X, "x of W2, end of the surface to cut").field("workpiece.w2[0]");
+    t.param("workpiece.W2.y", M, W2Y, "y of W2").field("workpiece.w2[1]");
+    t.param("cut.depth", M, CutDepth, "d_ct: depth of cut of the planned path (eq. 13)").min(0.0).show("mm").field("cut.depth");
+    t.param("cut.width", M, CutWidth, "w_c: width of cut (eq. 21)").min(0.0).show("mm").tunable().field("cut.width");
+    t.param("cut.approach", M, CutApproach, "r_W5/W3: approach distance before the cut (eq. 14)").min(0.0).field("cut.approach");
+    t.param("cut.retract", M, CutRetract, "r_W6/W4: retract distance after the cut (eq. 15)").min(0.0).field("cut.retract");
+    t.param("cut.friction", One, Friction, "mu_k: chip-tool friction coefficient (eq. 18)").min(0.0).tunable().field("cut.friction");
+    t.param("cut.rakeAngle", Rad, RakeAngle, "alpha_r: rake angle (eq. 17)").show("deg").tunable().field("cut.rake_angle_deg");
     t.param("material", One, Material, "Table 1 material the specific energy is checked against: 0 custom (no check), 1 aluminium, 2 cast iron, 3 copper, 4 high-temperature, 5 magnesium, 6 nickel, 7 refractory, 8 stainless steel, 9 steel, 10 titanium alloys")
-        .typed(Type::Integer).range(0.0, 10.0).tunable();
-    t.param("material.dullTool", One, DullTool, "dull tool: multiply the specific energy by 1.25 (Table 1)").typed(Type::Boolean).tunable();
+        .typed(Type::Integer).range(0.0, 10.0).tunable().field("material.name");
+    t.param("material.dullTool", One, DullTool, "dull tool: multiply the specific energy by 1.25 (Table 1)").typed(Type::Boolean).tunable().field("material.dull_tool");
     t.param("path.source", One, PathSource, "0: built-in paper path (Section 3); 1: tool path from the toolPath inputs with their derivatives; 2: tool path from toolPath.x/.y/.phi, derivatives estimated from the previous communication points")
         .typed(Type::Integer).range(0.0, 2.0);
-    t.param("path.startTime", S, PathStart, "built-in path: time the tip leaves W5");
-    t.param("path.duration", S, PathDuration, "built-in path: time from W5 to W6 (quintic, Section 3)").min(0.0);
-    t.param("path.phiStart", Rad, PathPhiStart, "built-in path: platform orientation at W5").show("deg");
-    t.param("path.phiEnd", Rad, PathPhiEnd, "built-in path: platform orientation at W6").show("deg");
-    t.param("tension.min", N, TensionMin, "tau_min: least allowed wire tension (eq. 26)").min(0.0).tunable();
-    t.param("tension.max", N, TensionMax, "tau_max: largest allowed wire tension (eq. 26)").min(0.0).tunable();
-    t.param("wire.safetyFactor", One, SafetyFactor, "required breaking strength = peak tension x safety factor").min(1.0).tunable();
+    t.param("path.startTime", S, PathStart, "built-in path: time the tip leaves W5").field("trajectory.start_time");
+    t.param("path.duration", S, PathDuration, "built-in path: time from W5 to W6 (quintic, Section 3)").min(0.0).field("trajectory.duration");
+    t.param("path.phiStart", Rad, PathPhiStart, "built-in path: platform orientation at W5").show("deg").field("trajectory.phi_start_deg");
+    t.param("path.phiEnd", Rad, PathPhiEnd, "built-in path: platform orientation at W6").show("deg").field("trajectory.phi_end_deg");
+    t.param("tension.min", N, TensionMin, "tau_min: least allowed wire tension (eq. 26)").min(0.0).tunable().field("limits.tension_min");
+    t.param("tension.max", N, TensionMax, "tau_max: largest allowed wire tension (eq. 26)").min(0.0).tunable().field("limits.tension_max");
+    t.param("wire.safetyFactor", One, SafetyFactor, "required breaking strength = peak tension x safety factor").min(1.0).tunable().field("limits.safety_factor");
     t.param("wire.family", One, WireFamily, "ropes the recommendation may pick: 0 any, 1 galvanized, 2 stainless")
-        .typed(Type::Integer).range(0.0, 2.0).tunable();
+        .typed(Type::Integer).range(0.0, 2.0).tunable().field("wire.family");
     t.param("spool.accelerationMethod", One, SpoolAccelMethod, "0: backward difference over the communication step (eq. 5); 1: analytic (J'x' + J x'')/r_p")
-        .typed(Type::Integer).range(0.0, 1.0);
+        .typed(Type::Integer).range(0.0, 1.0).field("simulation.spool_acceleration");
     t.param("tensions.stopOnInfeasible", One, StopOnInfeasible, "false: continue with a warning and tensions.feasible = false; true: fmi2DoStep returns fmi2Discard and the FMU asks to terminate")
         .typed(Type::Boolean).tunable();
 
@@ -397,7 +404,7 @@ pub fn table() -> Vec<Variable> {
     t.input("toolPath.ax", MPerS2, TipAx, "tool tip acceleration x (path.source 1)");
     t.input("toolPath.ay", MPerS2, TipAy, "tool tip acceleration y (path.source 1)");
     t.input("toolPath.alpha", RadPerS2, TipAlpha, "platform angular acceleration (path.source 1)");
-    t.input("specificEnergy", JPerM3, SpecificEnergy, "u_t: specific cutting energy (eq. 20, Table 1)").min(0.0).show("J/mm3");
+    t.input("specificEnergy", JPerM3, SpecificEnergy, "u_t: specific cutting energy (eq. 20, Table 1)").min(0.0).show("J/mm3").field("material.specific_energy");
     t.input("externalWrench.Fx", N, ExtFx, "additional external force on the platform, x");
     t.input("externalWrench.Fy", N, ExtFy, "additional external force on the platform, y");
     t.input("externalWrench.Mz", NM, ExtMz, "additional external moment on the platform about P");
