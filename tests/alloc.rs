@@ -192,9 +192,11 @@ fn fmi2_do_step_allocates_nothing_path_source_2() {
 
 #[test]
 fn the_counter_sees_the_fmus_allocations() {
-    // fmi2Instantiate builds the variable table and the rope catalogue: it must be counted.
+    // fmi2Instantiate allocates the instance, its two output buffers, the scenario's strings
+    // and the logger's name (the variable table and the rope catalogue are built once per
+    // process, maybe on another thread): all of it must be counted.
     let mut host = None;
     let (n, bytes) = counted(|| host = Some(Host::new("counted")));
     drop(host);
-    assert!(n > 100 && bytes > 10_000, "instantiation: {n} allocations, {bytes} bytes");
+    assert!(n >= 10 && bytes >= 2_000, "instantiation: {n} allocations, {bytes} bytes");
 }

@@ -4,8 +4,8 @@
 //! - 10,000 cycles of instantiate → setup → initialize → 3 DoSteps → GetFMUstate →
 //!   serialize → deserialize → FreeFMUstate (both) → FreeInstance. VmRSS after the first
 //!   1,000 cycles (allocator warmed up) and after all of them differs by less than 1 MiB.
-//!   An instance owns about 100 kB (the variable table, the wire-rope catalogue, its
-//!   strings, the model); leaking even one allocation of 120 bytes per cycle would pass
+//!   An instance owns a few kB (the model, two output buffers, its strings; the variable
+//!   table and the rope catalogue are built once per process); leaking even one allocation of 120 bytes per cycle would pass
 //!   the bound over the 9,000 measured cycles, so any leak of an instance, a state or a
 //!   log string fails.
 //! - 100,000 DoSteps of 1 ms on one instance (after 10,000 to warm up), with a GetReal of

@@ -1,8 +1,10 @@
 //! The 34 exported fmi2 functions: each a guard plus a call into the safe [`Instance`].
-//! All of the crate's `unsafe` is here. No panic crosses this boundary: [`export`] holds
-//! the crate's only `catch_unwind`, and a panic poisons the instance (fmi2Fatal).
+//! All of the crate's `unsafe` is here. No panic crosses this boundary: every export runs
+//! inside `catch_unwind` ([`export`], and fmi2Instantiate and fmi2FreeInstance themselves),
+//! and a panic poisons the instance (fmi2Fatal).
 //!
-//! The only process-wide data is [`LIVE`], the set of live instance handles. Every export
+//! The only process-wide data that changes is [`LIVE`], the set of live instance handles
+//! (the other is read-only: the variable table and rope catalogue, built once). Every export
 //! looks its handle up there before dereferencing it, so a NULL, stale (freed) or foreign
 //! pointer gets fmi2Error instead of a crash. It holds addresses only, never model state,
 //! and its lookups take no lock ([`Registry`]).

@@ -2,6 +2,7 @@
 //! [`model::Simulation`]. Everything here is safe Rust; `ffi` turns pointers into calls.
 
 use std::ffi::{CStr, CString};
+use std::sync::LazyLock;
 
 use super::logger::Logger;
 use super::masks::States;
@@ -373,13 +374,36 @@ impl Fast {
     }
 }
 
+/// What every instance reads and none changes: the variable table, its per-step index, the
+/// rope catalogue and the rope names GetString hands out. Built once per process, at the
+/// first fmi2Instantiate (parsing the catalogue was most of an instantiation's cost).
+struct Shared {
+    table: Vec<Variable>,
+    fast: Box<[Fast]>,
+    catalogue: Catalogue,
+    rope_names: Vec<CString>,
+    no_rope: CString,
+}
+
+static SHARED: LazyLock<Shared> = LazyLock::new(|| {
+    let table = table();
+    let catalogue = Catalogue::builtin();
+    Shared {
+        fast: Fast::of(&table),
+        table,
+        rope_names: catalogue.ropes.iter().map(|r| CString::new(r.describe()).unwrap_or_default()).collect(),
+        catalogue,
+        no_rope: CString::new("none suffices").unwrap_or_default(),
+    }
+});
+
 /// One instance.
 pub struct Instance {
     pub core: Core,
     pub log: Logger,
-    pub table: Vec<Variable>,
+    pub table: &'static [Variable],
     /// `table` by value reference, for the values every step sets and gets.
-    fast: Box<[Fast]>,
+    fast: &'static [Fast],
     /// Addresses of the FMU states (fmi2GetFMUstate) this instance owns; `ffi` manages them.
     pub snapshots: Vec<usize>,
     /// The model for the current parameters; `None` until first needed or after a change.
@@ -391,30 +415,28 @@ pub struct Instance {
     front: usize,
     has_outputs: bool,
     dirty: bool,
-    catalogue: Catalogue,
-    rope_names: Vec<CString>,
-    no_rope: CString,
+    catalogue: &'static Catalogue,
+    rope_names: &'static [CString],
+    no_rope: &'static CStr,
 }
 
 impl Instance {
     pub fn new(log: Logger) -> Self {
-        let catalogue = Catalogue::builtin();
-        let rope_names = catalogue.ropes.iter().map(|r| CString::new(r.describe()).unwrap_or_default()).collect();
-        let table = table();
+        let shared: &'static Shared = &SHARED;
         Self {
             core: start_core(),
             log,
-            fast: Fast::of(&table),
-            table,
+            table: &shared.table,
+            fast: &shared.fast,
             snapshots: Vec::new(),
             sim: None,
             steps: Box::new([Step::default(), Step::default()]),
             front: 0,
             has_outputs: false,
             dirty: true,
-            catalogue,
-            rope_names,
-            no_rope: CString::new("none suffices").unwrap_or_default(),
+            catalogue: &shared.catalogue,
+            rope_names: &shared.rope_names,
+            no_rope: &shared.no_rope,
         }
     }
 

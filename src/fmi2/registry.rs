@@ -1,5 +1,5 @@
-//! The set of live instance handles: the only process-wide data (addresses, never model
-//! state). Every export asks it before dereferencing a handle, so a NULL, freed or foreign
+//! The set of live instance handles: the only process-wide data that changes (addresses,
+//! never model state). Every export asks it before dereferencing a handle, so a NULL, freed or foreign
 //! pointer gets fmi2Error instead of a crash.
 //!
 //! Lookups happen on every call, from any thread, so they take no lock and do no atomic
