@@ -485,13 +485,13 @@ impl Instance {
 
     /// The row of value reference `vr`, if it has type `ty`.
     pub fn variable(&self, vr: u32, ty: Type) -> Result<&Variable, Failure> {
-        row(&self.table, vr, ty)
+        row(self.table, vr, ty)
     }
 
     /// Recomputes the outputs at `core.time` if anything changed since.
     pub fn refresh(&mut self) -> Outcome {
         if self.sim.is_none() {
-            let params = self.core.scenario.params::<WIRES>().map_err(|e| Failure::error(describe(&self.table, &e)))?;
+            let params = self.core.scenario.params::<WIRES>().map_err(|e| Failure::error(describe(self.table, &e)))?;
             let mut sim = Simulation::new(params);
             sim.history = self.core.history;
             self.sim = Some(sim);
@@ -690,7 +690,7 @@ impl Instance {
                     self.output_real(key)?
                 }
                 _ => {
-                    let key = row(&self.table, vr, Type::Real)?.key;
+                    let key = row(self.table, vr, Type::Real)?.key;
                     self.core.get_real(key).ok_or_else(|| not_of_type(key, Type::Real))?
                 }
             };
@@ -769,7 +769,7 @@ impl Instance {
     /// Checks that `vr` may be set now, assigns it and applies the change.
     #[inline]
     fn set<T>(&mut self, vr: u32, ty: Type, v: T, assign: impl FnOnce(&mut Core, &Variable, T) -> Result<(), String>) -> Result<(), Failure> {
-        let var = row(&self.table, vr, ty)?;
+        let var = row(self.table, vr, ty)?;
         check_settable(self.core.state, var)?;
         let before = self.tunable_guard(var);
         assign(&mut self.core, var, v).map_err(Failure::error)?;
@@ -792,7 +792,7 @@ impl Instance {
             if let Some(old) = before {
                 if let Err(e) = self.core.scenario.params::<WIRES>() {
                     self.core.scenario = old;
-                    return Err(Failure::error(format!("{} refused: {}", var.name, describe(&self.table, &e))));
+                    return Err(Failure::error(format!("{} refused: {}", var.name, describe(self.table, &e))));
                 }
             }
             self.sim = None;
@@ -802,7 +802,7 @@ impl Instance {
     }
 
     pub fn get_integer(&mut self, vr: u32) -> Result<i32, Failure> {
-        let key = row(&self.table, vr, Type::Integer)?.key;
+        let key = row(self.table, vr, Type::Integer)?.key;
         if let Some(v) = self.core.get_integer(key) {
             return Ok(v);
         }
@@ -820,7 +820,7 @@ impl Instance {
     /// fmi2GetBoolean, as [`Instance::get_reals`].
     pub fn get_booleans(&mut self, vrs: &[u32], out: &mut [fmi2Boolean]) -> Result<(), Failure> {
         for (slot, &vr) in out.iter_mut().zip(vrs) {
-            let key = row(&self.table, vr, Type::Boolean)?.key;
+            let key = row(self.table, vr, Type::Boolean)?.key;
             let v = match key {
                 Key::CutActive => self.last_outputs()?.contact.active,
                 Key::Feasible => self.last_outputs()?.solution.feasible,
@@ -837,7 +837,7 @@ impl Instance {
 
     /// The string stays valid until the next call on this instance.
     pub fn get_string(&mut self, vr: u32) -> Result<&CStr, Failure> {
-        let key = row(&self.table, vr, Type::String)?.key;
+        let key = row(self.table, vr, Type::String)?.key;
         match key {
             Key::RecommendedWire => {
                 let sf = self.core.scenario.limits.safety_factor;
@@ -846,7 +846,7 @@ impl Instance {
                 let index = self.catalogue.select(need, family).map(|r| self.catalogue.ropes.iter().position(|x| std::ptr::eq(x, r)));
                 Ok(match index.flatten() {
                     Some(i) => &self.rope_names[i],
-                    None => &self.no_rope,
+                    None => self.no_rope,
                 })
             }
             _ => Err(Failure::error(format!("{key:?} is not a String variable"))),
