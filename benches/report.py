@@ -92,6 +92,10 @@ def main():
         per = (e[k][0] - (setup[0] if setup else 0)) / n if e[k] else None
         rt = f"{n * 1e6 / e[k][0]:.0f}×" if e[k] else "—"  # n ms simulated / run time in ns
         print(f"| {k} | {n:,} | {cell(e[k])} | {fmt_ns(per) if per else '—'} | {rt} |")
+    two = est("scenario/paper_10s_two_threads")
+    if two and e["paper_10s_1e4"]:
+        print(f"\nTwo paper runs at once on two threads (one instance each): {cell(two)} per pair "
+              f"= {two[0] / e['paper_10s_1e4'][0]:.2f}× one run alone, i.e. {2 * e['paper_10s_1e4'][0] / two[0]:.2f}× the throughput.")
 
     print("\n## Targets (issue 4)\n")
     o4, _, cr4, cn4 = t[4]

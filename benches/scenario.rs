@@ -10,6 +10,9 @@
 //!   path stretched in time, Δt unchanged), so 10⁵ and 10⁶ steps of the same mix of
 //!   cutting / approach / retract; fewer samples for 10⁶.
 //! - `setup_only`: instantiate, setup, initialization, free — the fixed cost in the others.
+//! - `paper_10s_two_threads`: two `paper_10s_1e4` runs at once, each on its own thread with
+//!   its own instance (a sweep on both cores). With nothing shared on the step path, one
+//!   iteration takes about as long as one run alone on an idle 2-core machine.
 //!
 //! Memory: before timing, each length is run once and the process's VmHWM (peak RSS) and
 //! VmRSS are printed before and after ("memory:" lines); they stay flat from 10⁴ to 10⁶.
@@ -78,6 +81,22 @@ fn scenario(c: &mut Criterion) {
             let host = Host::new("scenario");
             host.init(0.0, Some(10.0));
             black_box(&host);
+        })
+    });
+    g.bench_function("paper_10s_two_threads", |b| {
+        b.iter(|| {
+            let sums: Vec<f64> = std::thread::scope(|s| {
+                let runs: Vec<_> = (0..2).map(|_| s.spawn(|| run(&io, 10.0, 10_000))).collect();
+                runs.into_iter()
+                    .map(|r| {
+                        let (st, sum) = r.join().expect("run thread");
+                        assert_eq!(st, fmi2Status::fmi2OK);
+                        sum
+                    })
+                    .collect()
+            });
+            assert_eq!(sums[0].to_bits(), sums[1].to_bits(), "the two runs agree bit for bit");
+            black_box(sums)
         })
     });
     for (name, duration, steps, samples) in [
