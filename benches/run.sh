@@ -46,7 +46,7 @@ for b in tensions step scenario; do
   echo "== cargo bench --bench $b -- --measurement-time $MEASURE --warm-up-time $WARMUP"
   echo "$(tree)   load: $(cut -d' ' -f1-3 /proc/loadavg)"
   cargo bench --bench "$b" -- --measurement-time "$MEASURE" --warm-up-time "$WARMUP" 2>&1 \
-    | tee "$LOGS/$b.log" | grep -E '^(agreement|memory|windows)|time:|^[a-z_0-9/]+$' || true
+    | tee "$LOGS/$b.log" | grep -E '^(agreement|memory|windows|paired)|time:|^[a-z_0-9/]+$' || true
   grep -q 'panicked' "$LOGS/$b.log" && { echo "bench $b panicked, see $LOGS/$b.log"; exit 1; }
 done
 fi
@@ -66,7 +66,7 @@ for l in sys.stdin:
     echo
     echo "== callgrind: $filter (collecting inside $toggle; steps = calls $stepfn)"
     tree
-    valgrind --tool=callgrind --callgrind-out-file="$out" --toggle-collect="$toggle" \
+    CABLECUT_PAIRED_ROUNDS=0 valgrind --tool=callgrind --callgrind-out-file="$out" --toggle-collect="$toggle" \
       "$BIN" --bench --profile-time 3 "$filter" >"$LOGS/callgrind.$name.log" 2>&1
     python3 benches/callgrind_summary.py "$out" "$stepfn" 12 | tee "$LOGS/callgrind.$name.txt"
   done

@@ -11,9 +11,15 @@
 //! - `fmi_src0_dostep_get/*`: fmi2DoStep + fmi2GetReal (4 tensions, 4 torques) +
 //!   fmi2GetBoolean (tensions.feasible), path.source = 0.
 //! - `fmi_src1_set_dostep_get/*`: fmi2SetReal (toolPath.* 9 values + specificEnergy, from the
-//!   planned path, precomputed) + fmi2DoStep + the same gets, path.source = 1. Setting inputs
-//!   makes the FMU evaluate the model at tc (the outputs at tc must reflect the new inputs)
-//!   before it commits and evaluates at tc + h: two model evaluations per step.
+//!   planned path, precomputed) + fmi2DoStep + the same gets, path.source = 1. The inputs
+//!   set at tc define β̇(tc) for eq. (5), so fmi2DoStep computes the kinematics at tc as
+//!   well as the full step at tc + h.
+//!
+//! Before the criterion benches, a paired measurement prints the ratios to the model step
+//! that the targets are about ("paired:" lines): blocks of 2,000 cutting-window steps of the
+//! model, of Set + DoStep + Get and of DoStep + Get, interleaved, for 300 rounds; a ratio is
+//! taken within each round, so drifts in the machine's speed (a shared 2-core VM drifts by
+//! ±30 % over minutes) cancel. `CABLECUT_PAIRED_ROUNDS=0` skips it (the callgrind runs do).
 //!
 //! `cargo bench --bench step -- --measurement-time 3 --warm-up-time 1`
 
@@ -86,6 +92,13 @@ impl ModelRun {
     }
 
     fn run(&mut self, iters: u64) -> Duration {
+        self.timed(iters)
+    }
+
+    /// `iters` steps, timed; the paired measurement calls this, not `run`, so that profiles
+    /// collecting inside `run` see only criterion's iterations.
+    #[inline(always)]
+    fn timed(&mut self, iters: u64) -> Duration {
         let mut left = iters;
         let mut total = Duration::ZERO;
         while left > 0 {
@@ -163,6 +176,12 @@ impl FmuRun {
     }
 
     fn run(&mut self, iters: u64) -> Duration {
+        self.timed(iters)
+    }
+
+    /// As [`ModelRun::timed`].
+    #[inline(always)]
+    fn timed(&mut self, iters: u64) -> Duration {
         let mut left = iters;
         let mut total = Duration::ZERO;
         while left > 0 {
@@ -185,9 +204,48 @@ impl FmuRun {
     }
 }
 
+/// Median and quartiles.
+fn quartiles(mut v: Vec<f64>) -> (f64, f64, f64) {
+    v.sort_by(f64::total_cmp);
+    let at = |q: f64| v[((v.len() - 1) as f64 * q).round() as usize];
+    (at(0.5), at(0.25), at(0.75))
+}
+
+/// The paired measurement described at the top.
+fn paired(cut: (u64, u64)) {
+    let rounds: usize = std::env::var("CABLECUT_PAIRED_ROUNDS").ok().and_then(|v| v.parse().ok()).unwrap_or(300);
+    if rounds == 0 {
+        return;
+    }
+    const BLOCK: u64 = 2_000;
+    let mut model = ModelRun::new(cut);
+    let mut src1 = FmuRun::new(Mode::Src1SetDoStepGet, cut);
+    let mut src0 = FmuRun::new(Mode::Src0DoStepGet, cut);
+    let (mut m, mut r1, mut r0) = (Vec::new(), Vec::new(), Vec::new());
+    for round in 0..=rounds {
+        let tm = model.timed(BLOCK).as_secs_f64();
+        let t1 = src1.timed(BLOCK).as_secs_f64();
+        let t0 = src0.timed(BLOCK).as_secs_f64();
+        if round > 0 {
+            // round 0 warms up
+            m.push(tm / BLOCK as f64 * 1e9);
+            r1.push(t1 / tm);
+            r0.push(t0 / tm);
+        }
+    }
+    let (mm, ml, mh) = quartiles(m);
+    eprintln!("paired: {rounds} rounds of {BLOCK} cutting-window steps each, interleaved; median [quartiles]");
+    eprintln!("paired: model step {mm:.1} ns [{ml:.1}, {mh:.1}]");
+    for (what, r) in [("SetReal(10) + fmi2DoStep + GetReal(8) + GetBoolean, path.source = 1", r1), ("fmi2DoStep + GetReal(8) + GetBoolean, path.source = 0", r0)] {
+        let (q2, q1, q3) = quartiles(r);
+        eprintln!("paired: {what} / model step = {q2:.2}× [{q1:.2}, {q3:.2}]");
+    }
+}
+
 fn step(c: &mut Criterion) {
     let (cut, nocut) = windows();
     eprintln!("windows at Δt = 1 ms: cutting samples {cut:?}, approach {nocut:?}");
+    paired(cut);
     let mut g = c.benchmark_group("step");
     // Runners are made on first use, so a filtered run (e.g. under callgrind) sets up only its own.
     for (name, window) in [("cut", cut), ("nocut", nocut)] {
