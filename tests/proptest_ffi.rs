@@ -14,7 +14,6 @@
 // crate sets (fuzz/build.rs); here the cfg is unknown and off.
 #![allow(unexpected_cfgs)]
 
-#[allow(unsafe_code)]
 #[path = "../fuzz/src/host.rs"]
 mod host;
 

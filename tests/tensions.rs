@@ -58,13 +58,14 @@ fn my_interval(tp: &PerWire<4>, n: &PerWire<4>, lim: &TensionLimits) -> (f64, f6
 
 /// Clarabel settings: quiet and a little tighter than the default.
 fn settings() -> DefaultSettings<f64> {
-    let mut s = DefaultSettings::default();
-    s.verbose = false;
-    s.tol_gap_abs = 1e-10;
-    s.tol_gap_rel = 1e-10;
-    s.tol_feas = 1e-10;
-    s.max_iter = 400;
-    s
+    DefaultSettings {
+        verbose: false,
+        tol_gap_abs: 1e-10,
+        tol_gap_rel: 1e-10,
+        tol_feas: 1e-10,
+        max_iter: 400,
+        ..DefaultSettings::default()
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]

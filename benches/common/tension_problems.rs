@@ -199,15 +199,16 @@ pub fn ours<const N: usize>(p: &Problem<N>) -> PerWire<N> {
 /// Quiet, with gap and feasibility tolerances 1e-10 (Clarabel's names for eps_abs / eps_rel);
 /// presolve off so that the reused solver accepts data updates (it removes nothing here anyway).
 pub fn clarabel_settings() -> DefaultSettings<f64> {
-    let mut s = DefaultSettings::default();
-    s.verbose = false;
-    s.tol_gap_abs = 1e-10;
-    s.tol_gap_rel = 1e-10;
-    s.tol_feas = 1e-10;
-    s.presolve_enable = false;
-    s.input_sparse_dropzeros = false;
-    s.max_iter = 200;
-    s
+    DefaultSettings {
+        verbose: false,
+        tol_gap_abs: 1e-10,
+        tol_gap_rel: 1e-10,
+        tol_feas: 1e-10,
+        presolve_enable: false,
+        input_sparse_dropzeros: false,
+        max_iter: 200,
+        ..DefaultSettings::default()
+    }
 }
 
 /// The nonzeros of A = [Jᵀ; −I; I] ((3 + 2n) × n) in CSC order: column c holds J[c, 0..3], −1, +1.

@@ -9,7 +9,17 @@
 //! pointer gets fmi2Error instead of a crash. It holds addresses only, never model state,
 //! and its lookups take no lock ([`Registry`]).
 
+//!
+//! # Safety
+//!
+//! Every export is `unsafe extern "C"` with the preconditions of the FMI 2.0 standard for
+//! that function: pointer arguments are NULL or valid for the counts given, strings are
+//! NUL-terminated, and one instance is not called from two threads at once. Within those,
+//! the handle and every pointer is checked before use (see above).
+
 #![allow(non_snake_case)]
+// The safety contract is the one above, the same for all 34 functions.
+#![allow(clippy::missing_safety_doc)]
 
 use std::ffi::{CStr, c_char, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};

@@ -84,6 +84,7 @@ impl<const N: usize> Default for Step<N> {
 
 /// All finite? (x − x is 0 for finite x and NaN otherwise, so one sum tells.)
 #[inline]
+#[allow(clippy::eq_op)]
 fn finite(values: &[f64]) -> bool {
     values.iter().fold(0.0, |acc, v| acc + (v - v)) == 0.0
 }

@@ -67,8 +67,8 @@ impl PerWireValue {
     }
 }
 
-/// The whole scenario file.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
+/// The whole scenario file; its default is the paper's Section 3 scenario.
+#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Scenario {
     pub machine: MachineSpec,
@@ -285,24 +285,6 @@ impl Default for SimulationSpec {
         Self { dt: 0.01, end_time: 10.0, spool_acceleration: SpoolAccelerationSpec::BackwardDifference }
     }
 }
-impl Default for Scenario {
-    fn default() -> Self {
-        Self {
-            machine: MachineSpec::default(),
-            platform: PlatformSpec::default(),
-            spools: SpoolSpec::default(),
-            tool: ToolSpec::default(),
-            workpiece: WorkpieceSpec::default(),
-            cut: CutSpec::default(),
-            material: MaterialSpec::default(),
-            trajectory: TrajectorySpec::default(),
-            limits: LimitSpec::default(),
-            simulation: SimulationSpec::default(),
-            wire: WireSpec::default(),
-        }
-    }
-}
-
 /// τ_max when the scenario gives none (N). The paper sets no upper bound; 70 kN is what the
 /// strongest rope of the catalogue (3/4 in, 49,600 lbf = 220.6 kN) carries at the default
 /// safety factor of 3, rounded down.

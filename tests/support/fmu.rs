@@ -382,7 +382,7 @@ pub fn payload_offset(bytes: &[u8]) -> usize {
 
 /// Recomputes the trailing checksum (and the payload length field) after an edit, so that
 /// a crafted state passes the integrity check and reaches the semantic checks.
-pub fn reseal(bytes: &mut Vec<u8>) {
+pub fn reseal(bytes: &mut [u8]) {
     let n = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
     let body_len = bytes.len() - 8;
     let payload_len = (body_len - (16 + n + 8)) as u64;
