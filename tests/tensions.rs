@@ -735,3 +735,114 @@ fn infinite_upper_bound_is_no_bound() {
         assert!(sol.tensions.iter().all(|t| t.is_finite()));
     }
 }
+
+// ---------------------------------------------------------------- the infeasible fallback
+
+/// Squared bound violation Σ (τ_min − τ_i)₊² + (τ_i − τ_max)₊².
+fn squared_violation<const N: usize>(tau: &PerWire<N>, lim: &TensionLimits) -> f64 {
+    tau.iter().map(|&t| (lim.min - t).max(0.0).powi(2) + (t - lim.max).max(0.0).powi(2)).sum()
+}
+
+/// With no feasible tensions, the balanced tensions returned have the least squared bound
+/// violation: against a scan along the null space for four wires (r = 1, solved exactly:
+/// nothing in the scan may beat it), and against random moves in the null space for six and
+/// eight wires (r > 1, where ties are broken with a 1e-8 weight on ‖λ‖²).
+fn fallback_is_least_violation<const N: usize>(seed: u64, n_cases: usize) -> usize {
+    let mut rng = Rng::new(seed);
+    let mut machine = random_machine::<N>(&mut rng);
+    let mut checked = 0;
+    for case in 0..n_cases {
+        if case % 8 == 0 {
+            machine = random_machine::<N>(&mut rng);
+        }
+        let x = random_pose(&mut rng, &machine);
+        let j = Wires::at(&machine, &x).unwrap().jacobian;
+        let lim = random_limits(&mut rng);
+        let w = random_wrench(&mut rng, 0.5 * lim.max, 20.0 * lim.max);
+        let s = solve(&j, &w, &lim).expect("non-singular");
+        if s.feasible {
+            continue;
+        }
+        checked += 1;
+        check_common(&j, &w, &lim, &s);
+        let d = Decomposition::new(&j).unwrap();
+        let v0 = squared_violation(&s.tensions, &lim);
+        let scale = lim.max.max(amax(&s.tensions));
+        let v = |dl: &[f64]| {
+            let mut t = s.tensions;
+            for (k, &x) in dl.iter().enumerate() {
+                t += d.null_vector(k) * x;
+            }
+            squared_violation(&t, &lim)
+        };
+        let r = N - 3;
+        let (tol_rel, tol_abs) = if r == 1 { (1e-12, 1e-14 * scale * scale) } else { (1e-6, 1e-9 * scale * scale) };
+        if r == 1 {
+            // 4,001 points over ±2·scale, then every kink's neighbourhood.
+            for k in -2000..=2000 {
+                let dl = k as f64 * scale / 1000.0;
+                assert!(v(&[dl]) >= v0 * (1.0 - tol_rel) - tol_abs, "N = 4 case {case}: Δλ = {dl} lowers V from {v0} to {}", v(&[dl]));
+            }
+            for h in [1e-9, 1e-6, 1e-3, 1.0] {
+                for dl in [h * scale, -h * scale] {
+                    assert!(v(&[dl]) >= v0 * (1.0 - tol_rel) - tol_abs, "N = 4 case {case}: Δλ = {dl}");
+                }
+            }
+            // V is flat at its minimum, so the scan cannot see a slightly wrong λ; its slope
+            // can: dV/dλ = 2 Σ nᵢ ((τᵢ − τ_max)₊ − (τ_min − τᵢ)₊) vanishes at the exact λ.
+            let n = d.null_vector(0);
+            let terms: Vec<f64> = (0..N).map(|i| n[i] * ((s.tensions[i] - lim.max).max(0.0) - (lim.min - s.tensions[i]).max(0.0))).collect();
+            let slope: f64 = terms.iter().sum();
+            let size: f64 = terms.iter().map(|t| t.abs()).sum();
+            assert!(slope.abs() <= 1e-10 * size + 1e-12 * scale, "N = 4 case {case}: dV/dλ = {slope} (terms {size})");
+        } else {
+            for _ in 0..64 {
+                let h = scale * 10f64.powf(rng.range(-8.0, 0.0));
+                let dl: Vec<f64> = (0..r).map(|_| rng.range(-h, h)).collect();
+                assert!(v(&dl) >= v0 * (1.0 - tol_rel) - tol_abs, "N = {N} case {case}: a null-space move lowers V from {v0} to {}", v(&dl));
+            }
+        }
+    }
+    checked
+}
+
+#[test]
+fn infeasible_fallback_has_the_least_squared_violation() {
+    let n4 = fallback_is_least_violation::<4>(71, cases(400, 3000));
+    let n6 = fallback_is_least_violation::<6>(72, cases(200, 1000));
+    let n8 = fallback_is_least_violation::<8>(73, cases(200, 1000));
+    println!("infeasible cases checked: n = 4: {n4}, n = 6: {n6}, n = 8: {n8}");
+    assert!(n4 > 50 && n6 > 20 && n8 > 20, "too few infeasible cases: {n4}, {n6}, {n8}");
+}
+
+/// r = 1 with ties: a wire with nᵢ = 0 is out of bounds whatever λ is, so a whole interval of
+/// λ has the least violation; the fallback takes its point nearest 0 (least-norm tensions).
+#[test]
+fn infeasible_fallback_r1_ties_go_to_least_norm() {
+    use cablecut::model::tensions::closest_r1;
+    let lim = TensionLimits { min: 2.0, max: 1000.0 };
+    let s = std::f64::consts::FRAC_1_SQRT_2;
+    // Wires 1 and 2 move together (n = (1, 1, 0, 0)/√2), wire 3 sits at 5000 N and wire 4 at
+    // 0 N whatever λ is: every λ with τ₁ = τ₂ ∈ [2, 1000] is a least-violation point.
+    let tp = PerWire::<4>::new(0.0, 0.0, 5000.0, 0.0);
+    let n = PerWire::<4>::new(s, s, 0.0, 0.0);
+    let l = closest_r1(&tp, &n, &lim);
+    assert!((l - 2.0 / s).abs() < 1e-12, "λ = {l}, expected 2√2 (τ₁ = τ₂ = τ_min)");
+    // The same from above: τ_p already past τ_max on wires 1, 2, the interval is λ ≤ 0.
+    let tp = PerWire::<4>::new(1500.0, 1500.0, 5000.0, 0.0);
+    let l = closest_r1(&tp, &n, &lim);
+    assert!((l - (1000.0 - 1500.0) / s).abs() < 1e-9, "λ = {l}");
+    // No upper bound and n₁ < 0: the ties run to λ = −∞; the nearest to 0 is τ₁ = τ_min.
+    let inf = TensionLimits { min: 2.0, max: f64::INFINITY };
+    let tp = PerWire::<4>::new(0.0, 0.0, 0.0, -7.0);
+    let n = PerWire::<4>::new(-1.0, 0.0, 0.0, 0.0);
+    let l = closest_r1(&tp, &n, &inf);
+    assert_eq!(l, -2.0, "τ₁ = −λ ≥ 2");
+    // A unique minimizer: two wires pulling in opposite directions, balanced exactly.
+    let tp = PerWire::<4>::new(0.0, 3000.0, 0.0, 0.0);
+    let n = PerWire::<4>::new(s, -s, 0.0, 0.0);
+    // τ₁ = λ/√2 below 2 or above 1000, τ₂ = 3000 − λ/√2 above 1000: V′ = 0 where
+    // (λ/√2 − 1000) = (3000 − λ/√2 − 1000) ⇒ λ/√2 = 1500; wires 3 and 4 at 0 add a constant.
+    let l = closest_r1(&tp, &n, &lim);
+    assert!((l * s - 1500.0).abs() < 1e-9, "τ₁ = {}", l * s);
+}

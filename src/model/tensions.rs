@@ -281,10 +281,15 @@ pub fn margin<const N: usize>(tau: &PerWire<N>, limits: &TensionLimits) -> (f64,
     best
 }
 
-/// With no feasible λ: the balanced tensions with the least squared bound violation,
-/// ties broken toward least norm (weight `CLOSEST_NORM_WEIGHT` relative to the violation).
+/// With no feasible λ: the balanced tensions with the least squared bound violation. For
+/// r = 1 exactly, ties broken toward least |λ| ([`closest_r1`]); for r > 1 ties are broken
+/// toward least norm with weight `CLOSEST_NORM_WEIGHT` relative to the violation.
 fn closest<const N: usize>(tau_p: &PerWire<N>, basis: &[PerWire<N>], limits: &TensionLimits, lambda: &mut [f64; N]) -> Result<(), SolveError> {
     let r = basis.len();
+    if r == 1 {
+        lambda[0] = closest_r1(tau_p, &basis[0], limits);
+        return Ok(());
+    }
     // Work in units of `scale` so that ε has the same meaning for every problem size.
     // Only finite bounds set the scale: τ_max = ∞ (no upper bound) must not swamp it.
     let finite_or_zero = |x: f64| if x.is_finite() { x.abs() } else { 0.0 };
@@ -309,6 +314,64 @@ fn closest<const N: usize>(tau_p: &PerWire<N>, basis: &[PerWire<N>], limits: &Te
         lambda[c] = y[c] * scale / sq;
     }
     Ok(())
+}
+
+/// The minimizers of the squared violation V(λ) = Σ (τ_min − τ_i)₊² + (τ_i − τ_max)₊² along
+/// τ = τ_p + nλ (r = 1) form an interval [L, R]; the one nearest 0. V is convex and piecewise
+/// quadratic, so V′ is piecewise linear and non-decreasing with kinks where a tension meets a
+/// bound: the ends are found exactly on the segments where V′ changes sign. No iteration.
+pub fn closest_r1<const N: usize>(tau_p: &PerWire<N>, n: &PerWire<N>, limits: &TensionLimits) -> f64 {
+    // V′(λ)/2.
+    let slope = |l: f64| {
+        let mut g = 0.0;
+        for i in 0..N {
+            let t = tau_p[i] + n[i] * l;
+            g += n[i] * ((t - limits.max).max(0.0) - (limits.min - t).max(0.0));
+        }
+        g
+    };
+    let mut kinks = [0.0; 2 * MAX_WIRES];
+    let mut m = 0;
+    for i in 0..N {
+        if n[i] != 0.0 {
+            for bound in [limits.min, limits.max] {
+                let k = (bound - tau_p[i]) / n[i];
+                if k.is_finite() {
+                    kinks[m] = k;
+                    m += 1;
+                }
+            }
+        }
+    }
+    if m == 0 {
+        return 0.0; // n = 0 is no null vector; every λ would be equal
+    }
+    let kinks = &mut kinks[..m];
+    kinks.sort_unstable_by(f64::total_cmp);
+    let g: [f64; 2 * MAX_WIRES] = std::array::from_fn(|k| if k < m { slope(kinks[k]) } else { 0.0 });
+    // V′ is linear beyond the outer kinks; its slope there from a second point.
+    let (first, last) = (kinks[0], kinks[m - 1]);
+    let (d0, d1) = (first.abs().max(1.0), last.abs().max(1.0));
+    let s_left = (g[0] - slope(first - d0)) / d0;
+    let s_right = (slope(last + d1) - g[m - 1]) / d1;
+    // The zero of V′ between kinks a and a + 1, where it is linear and changes sign.
+    let between = |a: usize| kinks[a] - g[a] * (kinks[a + 1] - kinks[a]) / (g[a + 1] - g[a]);
+    // L = inf{λ : V′(λ) ≥ 0}.
+    let lo = match (0..m).find(|&k| g[k] >= 0.0) {
+        Some(0) if s_left > 0.0 => first - g[0] / s_left,
+        Some(0) => f64::NEG_INFINITY, // V′ = 0 all the way left (V′ ≥ 0 there cannot grow)
+        Some(k) => between(k - 1),
+        None => last - g[m - 1] / s_right, // s_right > 0: V is bounded below
+    };
+    // R = sup{λ : V′(λ) ≤ 0}.
+    let hi = match (0..m).find(|&k| g[k] > 0.0) {
+        Some(0) => first - g[0] / s_left, // s_left > 0: V is bounded below
+        Some(k) if g[k - 1] == 0.0 => kinks[k - 1],
+        Some(k) => between(k - 1),
+        None if s_right > 0.0 => last - g[m - 1] / s_right,
+        None => f64::INFINITY,
+    };
+    0f64.max(lo).min(hi.max(lo))
 }
 
 /// Weight ε of ‖λ‖² against the squared violation when no feasible tension exists.
