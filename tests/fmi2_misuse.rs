@@ -886,6 +886,25 @@ fn non_finite_inputs_rejected_naming_the_variable() {
 // ---------------------------------------------------------------------------------------
 // DoStep arguments
 
+/// A step whose end time overflows to ∞ (two steps of f64::MAX) is refused: the FMU's time
+/// stays finite, so its own state bytes can always be read back (found by proptest).
+#[test]
+fn step_end_time_overflow_errors() {
+    let _g = shared();
+    let f = fmu();
+    f.init();
+    let s = f.step(0.0, f64::MAX);
+    assert!(s <= fmi2Warning || s == fmi2Discard, "{s:?}");
+    if s <= fmi2Warning {
+        assert_eq!(f.step(f64::MAX, f64::MAX), fmi2Error);
+        f.assert_logged(fmi2Error, &["fmi2DoStep", "overflows"]);
+        assert_eq!(f.fsm_state(), E);
+    }
+    let bytes = f.serialize();
+    let g = fmu();
+    assert_eq!(g.restore_bytes(&bytes), fmi2OK, "the state after the refused step reads back");
+}
+
 #[test]
 fn bad_step_sizes_error() {
     let _g = shared();

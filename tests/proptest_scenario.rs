@@ -19,9 +19,14 @@ const PAPER: &str = include_str!("../fuzz/corpus/scenario_toml/paper.toml");
 const SIX: &str = include_str!("../fuzz/corpus/scenario_toml/six_wires.toml");
 const STEEL: &str = include_str!("../fuzz/corpus/scenario_toml/steel_fast.toml");
 
+/// `n` cases (PROPTEST_CASES overrides) from a fixed seed, so that a landing never depends on
+/// luck; PROPTEST_RNG_SEED explores other seeds. Failures found that way go to the committed
+/// `.proptest-regressions` file and are replayed first.
 fn cases(n: u32) -> ProptestConfig {
     let n = std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(n);
-    ProptestConfig { cases: n, ..ProptestConfig::default() }
+    let fixed = std::env::var_os("PROPTEST_RNG_SEED").is_none();
+    let config = ProptestConfig { cases: n, ..ProptestConfig::default() };
+    if fixed { ProptestConfig { rng_seed: proptest::test_runner::RngSeed::Fixed(20261213), ..config } } else { config }
 }
 
 /// Every field of the format as `table.key`: paper.toml writes them all.

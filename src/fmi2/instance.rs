@@ -566,6 +566,9 @@ impl Instance {
         if !(t1 > tc) {
             return Err(Failure::error(format!("step {h} s is too small to advance from t = {tc} s")));
         }
+        if !t1.is_finite() {
+            return Err(Failure::error(format!("t + h overflows: {tc} s + {h} s is not a finite time")));
+        }
         if let Some(stop) = self.core.stop_time {
             if t1 > stop + 1e-9 * stop.abs().max(1.0) {
                 return Err(Failure::error(format!("t + h = {t1} s is past the stopTime {stop} s")));
