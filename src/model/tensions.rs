@@ -284,6 +284,8 @@ pub fn margin<const N: usize>(tau: &PerWire<N>, limits: &TensionLimits) -> (f64,
 /// With no feasible λ: the balanced tensions with the least squared bound violation. For
 /// r = 1 exactly, ties broken toward least |λ| ([`closest_r1`]); for r > 1 ties are broken
 /// toward least norm with weight `CLOSEST_NORM_WEIGHT` relative to the violation.
+#[cold]
+#[inline(never)]
 fn closest<const N: usize>(tau_p: &PerWire<N>, basis: &[PerWire<N>], limits: &TensionLimits, lambda: &mut [f64; N]) -> Result<(), SolveError> {
     let r = basis.len();
     if r == 1 {
