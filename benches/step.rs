@@ -92,31 +92,57 @@ impl ModelRun {
     }
 
     fn run(&mut self, iters: u64) -> Duration {
-        self.timed(iters)
+        timed(self, iters)
     }
+}
 
-    /// `iters` steps, timed; the paired measurement calls this, not `run`, so that profiles
-    /// collecting inside `run` see only criterion's iterations.
-    #[inline(always)]
-    fn timed(&mut self, iters: u64) -> Duration {
-        let mut left = iters;
-        let mut total = Duration::ZERO;
-        while left > 0 {
-            let n = left.min(self.hi - self.k);
-            let start = Instant::now();
-            for _ in 0..n {
-                black_box(model_step(&mut self.sim, self.k));
-                self.k += 1;
-            }
-            total += start.elapsed();
-            left -= n;
-            if self.k == self.hi {
-                self.sim.clone_from(&self.saved);
-                self.k = self.lo;
-            }
-        }
-        total
+impl Window for ModelRun {
+    fn k(&self) -> u64 {
+        self.k
     }
+    fn hi(&self) -> u64 {
+        self.hi
+    }
+    #[inline(always)]
+    fn step(&mut self) {
+        black_box(model_step(&mut self.sim, self.k));
+        self.k += 1;
+    }
+    fn rewind(&mut self) {
+        self.sim.clone_from(&self.saved);
+        self.k = self.lo;
+    }
+}
+
+/// A runner that steps through the samples [lo, hi) of a window and goes back to lo at its end.
+trait Window {
+    /// The next sample.
+    fn k(&self) -> u64;
+    fn hi(&self) -> u64;
+    fn step(&mut self);
+    /// Back to the window's start; not timed.
+    fn rewind(&mut self);
+}
+
+/// `iters` steps of `w`, timed, rewinding outside the timing. Inlined into each runner's
+/// `run` (which profiles collect inside) and into the paired measurement (which they do not).
+#[inline(always)]
+fn timed<W: Window>(w: &mut W, iters: u64) -> Duration {
+    let mut left = iters;
+    let mut total = Duration::ZERO;
+    while left > 0 {
+        let n = left.min(w.hi() - w.k());
+        let start = Instant::now();
+        for _ in 0..n {
+            w.step();
+        }
+        total += start.elapsed();
+        left -= n;
+        if w.k() == w.hi() {
+            w.rewind();
+        }
+    }
+    total
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -158,6 +184,20 @@ impl FmuRun {
         run
     }
 
+    fn run(&mut self, iters: u64) -> Duration {
+        let total = timed(self, iters);
+        assert_eq!(self.worst, fmi2Status::fmi2OK, "a step did not return fmi2OK");
+        total
+    }
+}
+
+impl Window for FmuRun {
+    fn k(&self) -> u64 {
+        self.k
+    }
+    fn hi(&self) -> u64 {
+        self.hi
+    }
     #[inline(always)]
     fn step(&mut self) {
         let h = &self.host;
@@ -175,32 +215,11 @@ impl FmuRun {
         self.k += 1;
     }
 
-    fn run(&mut self, iters: u64) -> Duration {
-        self.timed(iters)
-    }
-
-    /// As [`ModelRun::timed`].
-    #[inline(always)]
-    fn timed(&mut self, iters: u64) -> Duration {
-        let mut left = iters;
-        let mut total = Duration::ZERO;
-        while left > 0 {
-            let n = left.min(self.hi - self.k);
-            let start = Instant::now();
-            for _ in 0..n {
-                self.step();
-            }
-            total += start.elapsed();
-            left -= n;
-            if self.k == self.hi {
-                self.host.set_state(self.saved);
-                // Rebuilds the instance's model from the restored state, outside the timing.
-                self.host.get_reals(&self.io.outputs, &mut self.out);
-                self.k = self.lo;
-            }
-        }
-        assert_eq!(self.worst, fmi2Status::fmi2OK, "a step did not return fmi2OK");
-        total
+    fn rewind(&mut self) {
+        self.host.set_state(self.saved);
+        // Rebuilds the instance's model from the restored state, outside the timing.
+        self.host.get_reals(&self.io.outputs, &mut self.out);
+        self.k = self.lo;
     }
 }
 
@@ -223,9 +242,9 @@ fn paired(cut: (u64, u64)) {
     let mut src0 = FmuRun::new(Mode::Src0DoStepGet, cut);
     let (mut m, mut r1, mut r0) = (Vec::new(), Vec::new(), Vec::new());
     for round in 0..=rounds {
-        let tm = model.timed(BLOCK).as_secs_f64();
-        let t1 = src1.timed(BLOCK).as_secs_f64();
-        let t0 = src0.timed(BLOCK).as_secs_f64();
+        let tm = timed(&mut model, BLOCK).as_secs_f64();
+        let t1 = timed(&mut src1, BLOCK).as_secs_f64();
+        let t0 = timed(&mut src0, BLOCK).as_secs_f64();
         if round > 0 {
             // round 0 warms up
             m.push(tm / BLOCK as f64 * 1e9);
@@ -233,6 +252,7 @@ fn paired(cut: (u64, u64)) {
             r0.push(t0 / tm);
         }
     }
+    assert!(src1.worst == fmi2Status::fmi2OK && src0.worst == fmi2Status::fmi2OK, "a step did not return fmi2OK");
     let (mm, ml, mh) = quartiles(m);
     eprintln!("paired: {rounds} rounds of {BLOCK} cutting-window steps each, interleaved; median [quartiles]");
     eprintln!("paired: model step {mm:.1} ns [{ml:.1}, {mh:.1}]");
