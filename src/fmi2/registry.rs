@@ -37,21 +37,27 @@ impl Registry {
         Self { slots: [const { AtomicUsize::new(EMPTY) }; SLOTS], writer: Mutex::new(0) }
     }
 
-    /// Is `p` a live handle? Lock-free; `p` of 0 or 1 never is.
+    /// The slot holding `p`, probing from its home slot until an empty one. Lock-free.
     #[inline]
-    pub fn contains(&self, p: usize) -> bool {
+    fn find(&self, p: usize) -> Option<usize> {
         if p <= GONE {
-            return false;
+            return None;
         }
         let mut i = home(p);
         for _ in 0..SLOTS {
             match self.slots[i].load(Ordering::Acquire) {
-                EMPTY => return false,
-                x if x == p => return true,
+                EMPTY => return None,
+                x if x == p => return Some(i),
                 _ => i = (i + 1) & (SLOTS - 1),
             }
         }
-        false
+        None
+    }
+
+    /// Is `p` a live handle? Lock-free; `p` of 0 or 1 never is.
+    #[inline]
+    pub fn contains(&self, p: usize) -> bool {
+        self.find(p).is_some()
     }
 
     /// Adds `p`; `false` if it is already there or [`MAX_LIVE`] handles are live.
@@ -73,23 +79,13 @@ impl Registry {
     /// Removes `p`; `false` if it was not there.
     pub fn remove(&self, p: usize) -> bool {
         let mut live = self.writer.lock().unwrap_or_else(|e| e.into_inner());
-        if p <= GONE {
+        let Some(i) = self.find(p) else {
             return false;
-        }
-        let mut i = home(p);
-        for _ in 0..SLOTS {
-            match self.slots[i].load(Ordering::Relaxed) {
-                EMPTY => return false,
-                x if x == p => {
-                    self.slots[i].store(GONE, Ordering::Release);
-                    *live -= 1;
-                    self.sweep(i);
-                    return true;
-                }
-                _ => i = (i + 1) & (SLOTS - 1),
-            }
-        }
-        false
+        };
+        self.slots[i].store(GONE, Ordering::Release);
+        *live -= 1;
+        self.sweep(i);
+        true
     }
 
     /// If the slot after `i` is empty, no probe sequence continues past `i`: the run of
