@@ -443,7 +443,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi
         if size.is_null() {
             return Err(Failure::error("size is NULL"));
         }
-        let n = snapshot::serialize(snapshot_of(inst, state)?, inst.table, GUID).len();
+        let n = snapshot::serialize(snapshot_of(inst, state)?, inst.table(), GUID).len();
         // SAFETY: non-NULL pointer to the host's size_t.
         unsafe { *size = n };
         ok()
@@ -453,7 +453,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
     export(c, &masks::SERIALIZE_FMU_STATE, |inst| {
-        let data = snapshot::serialize(snapshot_of(inst, state)?, inst.table, GUID);
+        let data = snapshot::serialize(snapshot_of(inst, state)?, inst.table(), GUID);
         if size < data.len() {
             return Err(Failure::error(format!("buffer of {size} bytes is too small for the state's {} bytes", data.len())));
         }
@@ -472,7 +472,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const
         }
         // SAFETY: FMI contract: size readable bytes.
         let data = unsafe { slice(bytes as *const u8, size, "serializedState") }?;
-        let core = snapshot::deserialize(data, inst.table, GUID).map_err(|e| Failure::error(format!("state rejected: {e}")))?;
+        let core = snapshot::deserialize(data, inst.table(), GUID).map_err(|e| Failure::error(format!("state rejected: {e}")))?;
         // SAFETY: non-NULL pointer to the host's fmi2FMUstate variable.
         store(inst, unsafe { &mut *state }, core)?;
         ok()

@@ -401,9 +401,8 @@ static SHARED: LazyLock<Shared> = LazyLock::new(|| {
 pub struct Instance {
     pub core: Core,
     pub log: Logger,
-    pub table: &'static [Variable],
-    /// `table` by value reference, for the values every step sets and gets.
-    fast: &'static [Fast],
+    /// The variable table and the rope catalogue, shared by all instances.
+    shared: &'static Shared,
     /// Addresses of the FMU states (fmi2GetFMUstate) this instance owns; `ffi` manages them.
     pub snapshots: Vec<usize>,
     /// The model for the current parameters; `None` until first needed or after a change.
@@ -415,28 +414,20 @@ pub struct Instance {
     front: usize,
     has_outputs: bool,
     dirty: bool,
-    catalogue: &'static Catalogue,
-    rope_names: &'static [CString],
-    no_rope: &'static CStr,
 }
 
 impl Instance {
     pub fn new(log: Logger) -> Self {
-        let shared: &'static Shared = &SHARED;
         Self {
             core: start_core(),
             log,
-            table: &shared.table,
-            fast: &shared.fast,
+            shared: &SHARED,
             snapshots: Vec::new(),
             sim: None,
             steps: Box::new([Step::default(), Step::default()]),
             front: 0,
             has_outputs: false,
             dirty: true,
-            catalogue: &shared.catalogue,
-            rope_names: &shared.rope_names,
-            no_rope: &shared.no_rope,
         }
     }
 
@@ -483,15 +474,20 @@ impl Instance {
         Ok(fmi2Status::fmi2OK)
     }
 
+    /// The variable table (the same for every instance).
+    pub fn table(&self) -> &'static [Variable] {
+        &self.shared.table
+    }
+
     /// The row of value reference `vr`, if it has type `ty`.
     pub fn variable(&self, vr: u32, ty: Type) -> Result<&Variable, Failure> {
-        row(self.table, vr, ty)
+        row(&self.shared.table, vr, ty)
     }
 
     /// Recomputes the outputs at `core.time` if anything changed since.
     pub fn refresh(&mut self) -> Outcome {
         if self.sim.is_none() {
-            let params = self.core.scenario.params::<WIRES>().map_err(|e| Failure::error(describe(self.table, &e)))?;
+            let params = self.core.scenario.params::<WIRES>().map_err(|e| Failure::error(describe(&self.shared.table, &e)))?;
             let mut sim = Simulation::new(params);
             sim.history = self.core.history;
             self.sim = Some(sim);
@@ -683,8 +679,9 @@ impl Instance {
     /// per call, at the first output asked for.
     pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), Failure> {
         let mut fresh = false;
+        let fast: &'static [Fast] = &self.shared.fast; // read once, not per value
         for (slot, &vr) in out.iter_mut().zip(vrs) {
-            *slot = match self.fast.get(vr as usize) {
+            *slot = match fast.get(vr as usize) {
                 Some(&Fast::Output(key)) => {
                     if !fresh {
                         self.last_outputs()?;
@@ -693,7 +690,7 @@ impl Instance {
                     self.output_real(key)?
                 }
                 _ => {
-                    let key = row(self.table, vr, Type::Real)?.key;
+                    let key = row(&self.shared.table, vr, Type::Real)?.key;
                     self.core.get_real(key).ok_or_else(|| not_of_type(key, Type::Real))?
                 }
             };
@@ -741,7 +738,7 @@ impl Instance {
             RequiredStrength => required_breaking_strength(o.peak.tension, self.core.scenario.limits.safety_factor),
             RecommendedDiameter | RecommendedStrength => {
                 let need = required_breaking_strength(o.peak.tension, self.core.scenario.limits.safety_factor);
-                match self.catalogue.select(need, self.core.scenario.wire.family) {
+                match self.shared.catalogue.select(need, self.core.scenario.wire.family) {
                     Some(r) if key == RecommendedDiameter => r.diameter,
                     Some(r) => r.breaking_strength,
                     None => 0.0,
@@ -753,12 +750,13 @@ impl Instance {
 
     /// fmi2SetReal: `vrs[k]` = `values[k]` in order, stopping at the first refusal.
     pub fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
+        let fast: &'static [Fast] = &self.shared.fast; // read once, not per value
         for (&vr, &v) in vrs.iter().zip(values) {
-            match self.fast.get(vr as usize) {
+            match fast.get(vr as usize) {
                 // Inputs may be set wherever Set is allowed at all: the path of every step.
                 Some(&Fast::Input(k)) => {
                     if !self.core.assign_input(k as usize, v) {
-                        return Err(Failure::error(input_refusal(&self.table[vr as usize], v)));
+                        return Err(Failure::error(input_refusal(&self.shared.table[vr as usize], v)));
                     }
                     self.core.extrapolated = None;
                     self.dirty = true;
@@ -772,7 +770,7 @@ impl Instance {
     /// Checks that `vr` may be set now, assigns it and applies the change.
     #[inline]
     fn set<T>(&mut self, vr: u32, ty: Type, v: T, assign: impl FnOnce(&mut Core, &Variable, T) -> Result<(), String>) -> Result<(), Failure> {
-        let var = row(self.table, vr, ty)?;
+        let var = row(&self.shared.table, vr, ty)?;
         check_settable(self.core.state, var)?;
         let before = self.tunable_guard(var);
         assign(&mut self.core, var, v).map_err(Failure::error)?;
@@ -788,14 +786,14 @@ impl Instance {
     /// After a set: inputs end an extrapolation; parameters rebuild the model. A tunable
     /// parameter that makes the scenario invalid is refused and the old value kept.
     fn changed(&mut self, vr: u32, before: Option<crate::model::Scenario>) -> Result<(), Failure> {
-        let var = &self.table[vr as usize];
+        let var = &self.shared.table[vr as usize];
         if var.causality == Causality::Input {
             self.core.extrapolated = None;
         } else {
             if let Some(old) = before {
                 if let Err(e) = self.core.scenario.params::<WIRES>() {
                     self.core.scenario = old;
-                    return Err(Failure::error(format!("{} refused: {}", var.name, describe(self.table, &e))));
+                    return Err(Failure::error(format!("{} refused: {}", var.name, describe(&self.shared.table, &e))));
                 }
             }
             self.sim = None;
@@ -805,7 +803,7 @@ impl Instance {
     }
 
     pub fn get_integer(&mut self, vr: u32) -> Result<i32, Failure> {
-        let key = row(self.table, vr, Type::Integer)?.key;
+        let key = row(&self.shared.table, vr, Type::Integer)?.key;
         if let Some(v) = self.core.get_integer(key) {
             return Ok(v);
         }
@@ -823,7 +821,7 @@ impl Instance {
     /// fmi2GetBoolean, as [`Instance::get_reals`].
     pub fn get_booleans(&mut self, vrs: &[u32], out: &mut [fmi2Boolean]) -> Result<(), Failure> {
         for (slot, &vr) in out.iter_mut().zip(vrs) {
-            let key = row(self.table, vr, Type::Boolean)?.key;
+            let key = row(&self.shared.table, vr, Type::Boolean)?.key;
             let v = match key {
                 Key::CutActive => self.last_outputs()?.contact.active,
                 Key::Feasible => self.last_outputs()?.solution.feasible,
@@ -840,16 +838,16 @@ impl Instance {
 
     /// The string stays valid until the next call on this instance.
     pub fn get_string(&mut self, vr: u32) -> Result<&CStr, Failure> {
-        let key = row(self.table, vr, Type::String)?.key;
+        let key = row(&self.shared.table, vr, Type::String)?.key;
         match key {
             Key::RecommendedWire => {
                 let sf = self.core.scenario.limits.safety_factor;
                 let family = self.core.scenario.wire.family;
                 let need = required_breaking_strength(self.last_outputs()?.peak.tension, sf);
-                let index = self.catalogue.select(need, family).map(|r| self.catalogue.ropes.iter().position(|x| std::ptr::eq(x, r)));
+                let index = self.shared.catalogue.select(need, family).map(|r| self.shared.catalogue.ropes.iter().position(|x| std::ptr::eq(x, r)));
                 Ok(match index.flatten() {
-                    Some(i) => &self.rope_names[i],
-                    None => self.no_rope,
+                    Some(i) => &self.shared.rope_names[i],
+                    None => &self.shared.no_rope,
                 })
             }
             _ => Err(Failure::error(format!("{key:?} is not a String variable"))),
