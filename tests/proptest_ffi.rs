@@ -17,6 +17,8 @@
 #[path = "../fuzz/src/host.rs"]
 mod host;
 
+mod common;
+
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
@@ -24,14 +26,9 @@ use host::*;
 use proptest::collection::vec;
 use proptest::prelude::*;
 
-/// `n` cases (PROPTEST_CASES overrides) from a fixed seed, so that a landing never depends on
-/// luck; PROPTEST_RNG_SEED explores other seeds. Failures found that way go to the committed
-/// `.proptest-regressions` file and are replayed first.
+/// [`common::proptest_config`], with more shrinking for long call sequences.
 fn cases(n: u32) -> ProptestConfig {
-    let n = std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(n);
-    let fixed = std::env::var_os("PROPTEST_RNG_SEED").is_none();
-    let config = ProptestConfig { cases: n, max_shrink_iters: 2000, ..ProptestConfig::default() };
-    if fixed { ProptestConfig { rng_seed: proptest::test_runner::RngSeed::Fixed(20261213), ..config } } else { config }
+    ProptestConfig { max_shrink_iters: 2000, ..common::proptest_config(n) }
 }
 
 // -----------------------------------------------------------------------------------------

@@ -10,6 +10,8 @@
 #[path = "../fuzz/src/scenario.rs"]
 mod check;
 
+mod common;
+
 use check::{Outcome, scenario_text};
 use cablecut::model::Scenario;
 use proptest::prelude::*;
@@ -19,15 +21,7 @@ const PAPER: &str = include_str!("../fuzz/corpus/scenario_toml/paper.toml");
 const SIX: &str = include_str!("../fuzz/corpus/scenario_toml/six_wires.toml");
 const STEEL: &str = include_str!("../fuzz/corpus/scenario_toml/steel_fast.toml");
 
-/// `n` cases (PROPTEST_CASES overrides) from a fixed seed, so that a landing never depends on
-/// luck; PROPTEST_RNG_SEED explores other seeds. Failures found that way go to the committed
-/// `.proptest-regressions` file and are replayed first.
-fn cases(n: u32) -> ProptestConfig {
-    let n = std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(n);
-    let fixed = std::env::var_os("PROPTEST_RNG_SEED").is_none();
-    let config = ProptestConfig { cases: n, ..ProptestConfig::default() };
-    if fixed { ProptestConfig { rng_seed: proptest::test_runner::RngSeed::Fixed(20261213), ..config } } else { config }
-}
+use common::proptest_config as cases;
 
 /// Every field of the format as `table.key`: paper.toml writes them all.
 fn fields() -> Vec<String> {

@@ -108,3 +108,13 @@ pub fn run(mut sim: Simulation<4>) -> Vec<Step<4>> {
 pub fn amax<const N: usize>(v: &PerWire<N>) -> f64 {
     v.iter().fold(0.0, |m, x| m.max(x.abs()))
 }
+
+/// Property-test settings: `n` cases (PROPTEST_CASES overrides) from a fixed seed, so that a
+/// landing never depends on luck; PROPTEST_RNG_SEED explores other seeds. Failures found that
+/// way go to the committed `.proptest-regressions` files and are replayed first.
+pub fn proptest_config(n: u32) -> proptest::test_runner::Config {
+    use proptest::test_runner::{Config, RngSeed};
+    let n = std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(n);
+    let config = Config { cases: n, ..Config::default() };
+    if std::env::var_os("PROPTEST_RNG_SEED").is_none() { Config { rng_seed: RngSeed::Fixed(20261213), ..config } } else { config }
+}
