@@ -395,19 +395,32 @@ fn random_limits(rng: &mut Rng) -> TensionLimits {
     TensionLimits { min, max: rng.range(300.0, 3000.0) }
 }
 
-/// Wrench forces are log-uniform in [1 N, `reach`·τ_max], so that both verdicts are common.
-fn cross_check<const N: usize>(seed: u64, n_cases: usize, reach: f64) -> Tally {
+/// `n_cases` random problems on N wires, numbered: a new machine every 8 cases, a pose inside
+/// it, random limits, and a wrench whose force is log-uniform in `force(τ_max)`.
+fn random_problems<const N: usize>(
+    seed: u64,
+    n_cases: usize,
+    force: impl Fn(f64) -> (f64, f64),
+) -> impl Iterator<Item = (usize, Jacobian<N>, TensionLimits, Wrench)> {
     let mut rng = Rng::new(seed);
-    let mut t = Tally::default();
     let mut machine = random_machine::<N>(&mut rng);
-    for case in 0..n_cases {
+    (0..n_cases).map(move |case| {
         if case % 8 == 0 {
             machine = random_machine::<N>(&mut rng);
         }
         let x = random_pose(&mut rng, &machine);
         let j = Wires::at(&machine, &x).unwrap().jacobian;
         let lim = random_limits(&mut rng);
-        let w = random_wrench(&mut rng, 1.0, reach * lim.max);
+        let (lo, hi) = force(lim.max);
+        let w = random_wrench(&mut rng, lo, hi);
+        (case, j, lim, w)
+    })
+}
+
+/// Wrench forces are log-uniform in [1 N, `reach`·τ_max], so that both verdicts are common.
+fn cross_check<const N: usize>(seed: u64, n_cases: usize, reach: f64) -> Tally {
+    let mut t = Tally::default();
+    for (case, j, lim, w) in random_problems::<N>(seed, n_cases, |max| (1.0, reach * max)) {
         let ours = solve(&j, &w, &lim).expect("non-singular");
         check_common(&j, &w, &lim, &ours);
         if N == 4 {
@@ -748,17 +761,10 @@ fn squared_violation<const N: usize>(tau: &PerWire<N>, lim: &TensionLimits) -> f
 /// nothing in the scan may beat it), and against random moves in the null space for six and
 /// eight wires (r > 1, where ties are broken with a 1e-8 weight on ‖λ‖²).
 fn fallback_is_least_violation<const N: usize>(seed: u64, n_cases: usize) -> usize {
-    let mut rng = Rng::new(seed);
-    let mut machine = random_machine::<N>(&mut rng);
+    // The null-space moves of the r > 1 check.
+    let mut rng = Rng::new(seed ^ 0x5EED);
     let mut checked = 0;
-    for case in 0..n_cases {
-        if case % 8 == 0 {
-            machine = random_machine::<N>(&mut rng);
-        }
-        let x = random_pose(&mut rng, &machine);
-        let j = Wires::at(&machine, &x).unwrap().jacobian;
-        let lim = random_limits(&mut rng);
-        let w = random_wrench(&mut rng, 0.5 * lim.max, 20.0 * lim.max);
+    for (case, j, lim, w) in random_problems::<N>(seed, n_cases, |max| (0.5 * max, 20.0 * max)) {
         let s = solve(&j, &w, &lim).expect("non-singular");
         if s.feasible {
             continue;
