@@ -82,3 +82,48 @@ def paper_run(fmu_path):
 
     outputs = [v for v, _ in hostlib.COLUMNS.values()] + ["tensions.peak", "tensions.peakWire", "tensions.peakTime"]
     return fmpy.simulate_fmu(fmu_path, stop_time=hostlib.STOP_TIME, output_interval=hostlib.STEP, output=outputs)
+
+
+# ---------------------------------------------------------------------------------------
+# The partner FMUs of the test bench (issue 11): WinchDrive.fmu and PlatformVibration.fmu,
+# written by the same `cargo run --release -p fmu` next to CableCut.fmu.
+# ---------------------------------------------------------------------------------------
+PARTNERS = {
+    "WinchDrive": REPO / "models" / "winch-drive" / "modelDescription" / "modelDescription.xml",
+    "PlatformVibration": REPO / "models" / "platform-vibration" / "modelDescription" / "modelDescription.xml",
+}
+
+
+def fmu_dir() -> Path:
+    env = os.environ.get("CABLECUT_FMU")
+    return Path(env).parent if env else DEFAULT_FMU.parent
+
+
+def packaged_fmu(identifier: str, committed: Path) -> str:
+    """target/fmu/<identifier>.fmu, checked to be packaged from this tree; fails when missing."""
+    path = fmu_dir() / f"{identifier}.fmu"
+    if not path.is_file():
+        pytest.fail(f"{path} not found; build it with `cargo run --release -p fmu`", pytrace=False)
+    with zipfile.ZipFile(path) as z:
+        names = set(z.namelist())
+        for needed in ("modelDescription.xml", f"binaries/linux64/{identifier}.so"):
+            assert needed in names, f"{path} lacks {needed}"
+        packaged = z.read("modelDescription.xml")
+    assert packaged == committed.read_bytes(), f"{path} is stale: its modelDescription.xml differs from {committed}"
+    return str(path)
+
+
+@pytest.fixture(scope="session", params=sorted(PARTNERS))
+def partner_fmu(request) -> str:
+    """Each partner FMU in turn."""
+    return packaged_fmu(request.param, PARTNERS[request.param])
+
+
+@pytest.fixture(scope="session")
+def winch_drive_fmu() -> str:
+    return packaged_fmu("WinchDrive", PARTNERS["WinchDrive"])
+
+
+@pytest.fixture(scope="session")
+def platform_vibration_fmu() -> str:
+    return packaged_fmu("PlatformVibration", PARTNERS["PlatformVibration"])
