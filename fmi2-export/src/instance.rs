@@ -279,7 +279,10 @@ impl<M: Model> Instance<M> {
                 Type::Real => m.get_real(v),
                 Type::Integer => m.get_integer(v).map(f64::from),
                 Type::Boolean => m.get_boolean(v).map(|b| if b { 1.0 } else { 0.0 }),
-                Type::String => None,
+                // A placeholder, which `deserialize` reads and ignores: the frame holds
+                // numbers only, so a model keeps its String parameters and inputs in its own
+                // bytes (`Model::save`).
+                Type::String => Some(0.0),
             };
             w.f64(value.expect("every stored row has a value (tested)"));
         }

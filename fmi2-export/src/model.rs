@@ -109,7 +109,8 @@ pub trait Model: Clone + Sized + 'static {
     fn do_step(&mut self, tc: f64, h: f64, cx: &Context) -> Outcome;
 
     /// The model's own state bytes beyond its parameters and inputs, which the layer stores
-    /// from the table (history, flags, caches that decide future outputs).
+    /// from the table (history, flags, caches that decide future outputs). The layer stores
+    /// numbers only: String parameters and inputs are the model's to save here.
     fn save(&self, w: &mut StateWriter);
 
     /// Reads what [`Model::save`] wrote, into `self`, whose parameters and inputs have
