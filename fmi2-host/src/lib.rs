@@ -13,10 +13,13 @@
 //! - [`Rng`]: the seeded xorshift64* of the test inputs and benchmark problem sets;
 //! - [`calls`]: a host that makes arbitrary call sequences (fuzz targets, property tests)
 //!   and checks the FMI invariants after every call, for any [`fmi2_export::Model`];
+//! - [`conformance`]: the FMI 2.0 conformance suite, generic over the model, with
+//!   [`conformance_tests!`] making one `#[test]` per check in a model's test binary;
 //! - [`vr`], [`vrs`], [`find_vr`]: value references by name, from a model's variable table.
 
 pub mod api;
 pub mod calls;
+pub mod conformance;
 pub mod instance;
 pub mod log;
 pub mod rng;
