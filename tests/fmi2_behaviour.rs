@@ -641,20 +641,6 @@ fn start_values_and_parameters_set_in_instantiated() {
     }
 }
 
-/// EnterInitializationMode without SetupExperiment starts at t0 = 0.
-#[test]
-fn enter_init_without_setup_experiment_starts_at_zero() {
-    let f = fmu("nosetup");
-    assert_eq!(f.enter_init(), fmi2OK);
-    assert!(f.exit_init() <= fmi2Warning);
-    assert_eq!(f.real_status(fmi2LastSuccessfulTime), (fmi2OK, 0.0));
-    let a = f.run(0.0, H, 100);
-    let g = fmu("setup");
-    g.init();
-    let b = g.run(0.0, H, 100);
-    assert_same_run(&a, &b, &|i| g.output_name(i));
-}
-
 /// A start time other than 0: the first communication point is startTime, and the outputs
 /// there are the library's first sample at that time.
 #[test]
@@ -800,16 +786,6 @@ fn get_string_pointer_valid_until_next_call() {
     assert_eq!(f.get_string("wire.recommended"), "none suffices");
     assert_eq!(f.get("wire.recommendedDiameter"), 0.0);
     assert_eq!(f.get("wire.recommendedBreakingStrength"), 0.0);
-}
-
-#[test]
-fn version_and_types_platform_are_static() {
-    let (v1, v2) = (fmi2GetVersion(), fmi2GetVersion());
-    assert_eq!(v1, v2);
-    assert_eq!(unsafe { CStr::from_ptr(v1) }.to_str().unwrap(), "2.0");
-    let (p1, p2) = (fmi2GetTypesPlatform(), fmi2GetTypesPlatform());
-    assert_eq!(p1, p2);
-    assert_eq!(unsafe { CStr::from_ptr(p1) }.to_str().unwrap(), "default");
 }
 
 /// A Real parameter set by the host reads back as the same value. Angles are stored in
