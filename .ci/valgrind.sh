@@ -31,7 +31,7 @@ fi
 
 REQUESTED=("$@")
 if [ ${#REQUESTED[@]} -eq 0 ]; then
-    REQUESTED=(fmi2_conformance fmi2_misuse fmi2_state fmi2_behaviour fmi2_abi memory_cycles proptest_ffi fmpy)
+    REQUESTED=(fmi2_conformance conformance_toy fmi2_misuse fmi2_state fmi2_behaviour fmi2_abi memory_cycles proptest_ffi fmpy)
 fi
 TESTS=()
 FMPY=0
