@@ -11,6 +11,7 @@ use std::path::Path;
 use cablecut::fmi2::CableCut;
 use fmi2_export::Model;
 use fmi2_export::description as d;
+use platform_vibration::PlatformVibration;
 
 /// One FMU of the workspace: the model and where its files live.
 pub struct Fmu {
@@ -64,13 +65,24 @@ impl Fmu {
 
 /// Every FMU the packager builds.
 pub fn fmus() -> Vec<Fmu> {
-    vec![Fmu::of::<CableCut>(
-        "cablecut",
-        "cablecut",
-        "modelDescription/modelDescription.xml",
-        "docs/variables.md",
-        run::cablecut_check,
-    )]
+    vec![
+        Fmu::of::<CableCut>(
+            "cablecut",
+            "cablecut",
+            "modelDescription/modelDescription.xml",
+            "docs/variables.md",
+            run::cablecut_check,
+        ),
+        // The table comes from the rlib `platform-vibration`; the library is the cdylib of
+        // `platform-vibration-fmi2`, which cargo writes as libplatform_vibration_fmi2.so.
+        Fmu::of::<PlatformVibration>(
+            "platform-vibration-fmi2",
+            "platform_vibration_fmi2",
+            "models/platform-vibration/modelDescription/modelDescription.xml",
+            "docs/platform-vibration-variables.md",
+            run::platform_vibration_check,
+        ),
+    ]
 }
 
 /// CableCut's modelDescription.xml as generated from its table.

@@ -95,3 +95,101 @@ pub fn paper_run(path: &Path, guid: &str, stop: f64, h: f64) -> Result<Summary, 
     check("fmi2Terminate", fmu.terminate())?;
     Ok(summary)
 }
+
+/// The packager's self-check of PlatformVibration, on the paper's K at t = 0 from
+/// `cablecut::model`: (1) under a constant excitation the deviation settles to K⁻¹w (LU,
+/// independent of the FMU's modal path); (2) undamped, a force along M φ₁ excites the
+/// lowest mode alone, and its zero crossings give its frequency, against CableCut's
+/// `stiffness::modes`.
+pub fn platform_vibration_check(so: &Path, guid: &str) -> Result<String, String> {
+    use cablecut::model::Simulation;
+    use cablecut::model::math::Wrench;
+    use cablecut::model::stiffness::analyze;
+    use nalgebra::Vector3;
+    use platform_vibration::variables::table;
+
+    let sim = Simulation::<4>::paper();
+    let start = sim.planned_tip(0.0);
+    let step0 = sim.evaluate(0.0, &start, 4e8, &Wrench::zeros()).map_err(|e| e.to_string())?;
+    let a = analyze(&sim.params, &step0).ok_or("no analysis at t = 0")?;
+    let k = a.stiffness.total;
+    let (mass, inertia) = (sim.params.machine.mass, sim.params.machine.inertia);
+    let lib = Library::open(so)?;
+    // SAFETY: an FMU's library; its fmi2 symbols have the signatures of FMI 2.0.
+    let api = unsafe { Api::load(&lib)? };
+    let vars = table();
+    let vr = |name: &str| fmi2_host::vr(&vars, name);
+    let check = |what: &str, s: fmi2Status| {
+        if s == fmi2Status::fmi2OK { Ok(()) } else { Err(format!("{what} returned status {}", s as i32)) }
+    };
+    let k_names =
+        ["stiffness.xx", "stiffness.xy", "stiffness.xphi", "stiffness.yy", "stiffness.yphi", "stiffness.phiphi"];
+    let k_values = [k[(0, 0)], k[(0, 1)], k[(0, 2)], k[(1, 1)], k[(1, 2)], k[(2, 2)]];
+    let dev = [vr("deviation.x"), vr("deviation.y"), vr("deviation.phi")];
+    // Runs 0 … stop with step h under excitation w and damping ratio zeta; calls `each` with
+    // (t, δq) at every communication point; returns δq and deviation.normal at the end.
+    let run = |zeta: f64, w: Vector3<f64>, stop: f64, h: f64, each: &mut dyn FnMut(f64, Vector3<f64>)| {
+        let fmu = Instance::instantiate(&api, "check", guid, false, Log::counting())
+            .ok_or("fmi2Instantiate returned NULL")?;
+        check("fmi2SetupExperiment", fmu.setup(0.0, Some(stop)))?;
+        check("fmi2SetReal(platform.dampingRatio)", fmu.set_real(vr("platform.dampingRatio"), zeta))?;
+        check("fmi2EnterInitializationMode", fmu.enter_init())?;
+        check("fmi2ExitInitializationMode", fmu.exit_init())?;
+        let inputs: Vec<u32> =
+            k_names.iter().chain(&["excitation.Fx", "excitation.Fy", "excitation.Mz"]).map(|n| vr(n)).collect();
+        let values: Vec<f64> = k_values.iter().copied().chain(w.iter().copied()).collect();
+        check("fmi2SetReal(inputs)", fmu.set_reals(&inputs, &values))?;
+        let steps = (stop / h).round() as usize;
+        let mut q = [0.0; 3];
+        for n in 0..steps {
+            check("fmi2DoStep", fmu.do_step(n as f64 * h, h))?;
+            check("fmi2GetReal", fmu.get_reals(&dev, &mut q))?;
+            each((n + 1) as f64 * h, Vector3::from(q));
+        }
+        let mut normal = [0.0];
+        check("fmi2GetReal", fmu.get_reals(&[vr("deviation.normal")], &mut normal))?;
+        check("fmi2Terminate", fmu.terminate())?;
+        Ok::<_, String>((Vector3::from(q), normal[0]))
+    };
+
+    // (1) The static deviation under a constant excitation.
+    let w = Vector3::new(100.0, -200.0, 5.0);
+    let exact = k.lu().solve(&w).ok_or("K is singular")?;
+    let (settled, normal) = run(platform_vibration::model::DEFAULT_DAMPING_RATIO, w, 4.0, 1e-3, &mut |_, _| {})?;
+    let static_error = (settled - exact).norm() / exact.norm();
+
+    // (2) The lowest mode's free vibration, undamped, from rest under a force along M φ₁:
+    // η₁(t) = (s/λ₁)(1 − cos ω₁t) about its static value s/λ₁.
+    let mode = a.modes.modes[0];
+    let m_phi = Vector3::new(mass, mass, inertia).component_mul(&mode.shape);
+    let s = 1e3 / m_phi.norm();
+    let (f_cablecut, static_eta) = (mode.frequency, s / mode.eigenvalue);
+    let h = 1.0 / (f_cablecut * 40.0);
+    let (mut crossings, mut last) = (Vec::new(), (0.0, -static_eta));
+    run(0.0, m_phi * s, 40.0 / f_cablecut, h, &mut |t, q| {
+        let y = m_phi.dot(&q) - static_eta;
+        if (y > 0.0) != (last.1 > 0.0) {
+            crossings.push(last.0 + (t - last.0) * last.1 / (last.1 - y));
+        }
+        last = (t, y);
+    })?;
+    let (first, end) = (crossings.first().copied().unwrap_or(0.0), crossings.last().copied().unwrap_or(0.0));
+    let f_fmu = (crossings.len() as f64 - 1.0) / (2.0 * (end - first));
+    let freq_error = (f_fmu - f_cablecut).abs() / f_cablecut;
+    if !(static_error < 1e-9 && freq_error < 1e-3) {
+        return Err(format!("static deviation error {static_error:.2e}, lowest frequency error {freq_error:.2e}"));
+    }
+    Ok(format!(
+        "paper K at t = 0 through the FMU's fmi2 functions:\n  \
+         excitation (100 N, -200 N, 5 N.m), zeta = {}: deviation after 4 s ({:.4e} m, {:.4e} m, {:.4e} rad), \
+         K^-1 w by LU within {static_error:.1e} relative; deviation.normal {:.3} um\n  \
+         lowest mode undamped, h = T/40: {f_fmu:.4} Hz from {} zero crossings, CableCut's stiffness::modes {f_cablecut:.4} Hz \
+         (error {freq_error:.1e})",
+        platform_vibration::model::DEFAULT_DAMPING_RATIO,
+        settled.x,
+        settled.y,
+        settled.z,
+        normal * 1e6,
+        crossings.len()
+    ))
+}
