@@ -36,11 +36,14 @@ fn variable_docs_are_current_and_tables_valid() {
             f.variables_doc,
             f.identifier
         );
-        // Every variable of the table is listed, with its value reference.
+        // Every variable of the FMU's XML is listed, with its value reference.
         let xml = (f.model_description)();
-        for v in table() {
-            assert!(committed.contains(&format!("| `{}` | {} |", v.name, v.vr)), "{} is not listed", v.name);
-            assert!(xml.contains(&format!("name=\"{}\"", v.name)));
+        let vars: Vec<_> =
+            walk(&xml).into_iter().filter(|(p, _)| p.ends_with("ModelVariables/ScalarVariable")).collect();
+        assert!(!vars.is_empty());
+        for (_, a) in vars {
+            let (name, vr) = (&a["name"], &a["valueReference"]);
+            assert!(committed.contains(&format!("| `{name}` | {vr} |")), "{name} is not listed in {}", f.variables_doc);
         }
     }
 }
@@ -227,4 +230,58 @@ fn schema_order_units_and_structure() {
     assert_eq!(drive.len(), 4);
     let deps: BTreeSet<String> = deps.split(' ').map(str::to_string).collect();
     assert_eq!(deps, inputs.difference(&drive).cloned().collect::<BTreeSet<_>>());
+}
+
+/// PlatformVibration's committed XML is what its table generates, its GUID is compiled in, and
+/// its ModelStructure says what the model does: the deviation and its rate are states (no
+/// direct feedthrough), the tool tip outputs depend on the geometry inputs only, and no
+/// output on the stiffness or the excitation (no algebraic loop with CableCut).
+#[test]
+fn platform_vibration_description_is_current_with_its_dependencies() {
+    use fmi2_export::Model;
+    use fmi2_export::description as d;
+    use platform_vibration::PlatformVibration;
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+    let f = fmu::fmus().into_iter().find(|f| f.identifier == "PlatformVibration").expect("packaged");
+    assert_eq!((f.package, f.library), ("platform-vibration-fmi2", "platform_vibration_fmi2"));
+    let committed = std::fs::read_to_string(format!("{root}/{}", f.committed_xml)).unwrap();
+    assert!(
+        committed == d::model_description::<PlatformVibration>(),
+        "{} differs from PlatformVibration's table: run `cargo run -p fmu -- --bless`",
+        f.committed_xml
+    );
+    assert_eq!(PlatformVibration::info().guid, d::content_guid::<PlatformVibration>(), "rebuild after --bless");
+    let els = walk(&committed);
+    let cs = &els.iter().find(|(p, _)| p.ends_with("/CoSimulation")).unwrap().1;
+    assert_eq!(cs["modelIdentifier"], "PlatformVibration");
+    let de = &els.iter().find(|(p, _)| p.ends_with("/DefaultExperiment")).unwrap().1;
+    assert_eq!((de["startTime"].as_str(), de["stopTime"].as_str(), de["stepSize"].as_str()), ("0", "10", "0.001"));
+    let names: Vec<String> = els
+        .iter()
+        .filter(|(p, _)| p.ends_with("ModelVariables/ScalarVariable"))
+        .map(|(_, a)| a["name"].clone())
+        .collect();
+    let index = |n: &str| (names.iter().position(|x| x == n).unwrap_or_else(|| panic!("no {n}")) + 1).to_string();
+    let deps_of = |n: &str| -> Option<String> {
+        els.iter()
+            .find(|(p, a)| p.ends_with("Outputs/Unknown") && a["index"] == index(n))
+            .map(|(_, a)| a["dependencies"].clone())
+    };
+    for n in ["deviation.x", "deviation.y", "deviation.phi", "deviation.vx", "deviation.vy", "deviation.omega"] {
+        assert_eq!(deps_of(n).as_deref(), Some(""), "{n} is a state");
+    }
+    let geometry = ["platform.x", "platform.y", "tool.x", "tool.y"].map(index).join(" ");
+    for n in ["deviation.tip.x", "deviation.tip.y", "deviation.normal", "deviation.depth"] {
+        assert_eq!(deps_of(n), Some(geometry.clone()), "{n} depends on the tool geometry only");
+    }
+    let outputs = els.iter().filter(|(p, _)| p.ends_with("Outputs/Unknown")).count();
+    assert_eq!(outputs, 10);
+    // Inputs without initial, with start values; the start K is the paper's at t = 0.
+    for (p, a) in &els {
+        if p.ends_with("ModelVariables/ScalarVariable") && a["causality"] == "input" {
+            assert!(!a.contains_key("initial"));
+        }
+    }
+    assert!(committed.contains("name=\"excitation.Fx\""));
+    assert!(committed.contains("unit=\"N.m/rad\""));
 }

@@ -121,12 +121,12 @@ pub fn table() -> Vec<Variable> {
         "workpiece.W1.x",
         m,
         W1X,
-        "w1",
+        "w1[0]",
         "x of W1, start of the surface (CableCut's; the outward normal is perp(W2 - W1) / |W2 - W1|)",
     );
-    param(&mut t, "workpiece.W1.y", m, W1Y, "w1", "y of W1");
-    param(&mut t, "workpiece.W2.x", m, W2X, "w2", "x of W2, end of the surface");
-    param(&mut t, "workpiece.W2.y", m, W2Y, "w2", "y of W2");
+    param(&mut t, "workpiece.W1.y", m, W1Y, "w1[1]", "y of W1");
+    param(&mut t, "workpiece.W2.x", m, W2X, "w2[0]", "x of W2, end of the surface");
+    param(&mut t, "workpiece.W2.y", m, W2Y, "w2[1]", "y of W2");
     for row in t.rows.iter_mut().filter(|v| matches!(v.key, Mass | Inertia | DampingRatio)) {
         row.min(0.0);
     }
