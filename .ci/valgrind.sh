@@ -2,7 +2,8 @@
 # Valgrind memcheck over the in-process host tests: every test binary that calls the
 # exported fmi2 functions as a host does, including the ones that pass NULL, freed and
 # foreign pointers (rejected by the instance registry before any dereference: the conformance
-# suite of fmi2_host, run for CableCut by tests/fmi2_conformance.rs), the random
+# suite of fmi2_host, run for CableCut by tests/fmi2_conformance.rs and for the partner FMUs
+# by models/*/fmi2/tests/*_conformance.rs), the random
 # call sequences of the fuzz harness (tests/proptest_ffi.rs) and the instance cycles of
 # tests/memory_cycles.rs. It fails on any invalid read or write, use of uninitialized
 # memory, invalid free, or definite/indirect leak.
@@ -31,7 +32,7 @@ fi
 
 REQUESTED=("$@")
 if [ ${#REQUESTED[@]} -eq 0 ]; then
-    REQUESTED=(fmi2_conformance conformance_toy fmi2_misuse fmi2_state fmi2_behaviour fmi2_abi memory_cycles proptest_ffi fmpy)
+    REQUESTED=(fmi2_conformance conformance_toy platform_vibration_conformance fmi2_misuse fmi2_state fmi2_behaviour fmi2_abi memory_cycles proptest_ffi fmpy)
 fi
 TESTS=()
 FMPY=0
