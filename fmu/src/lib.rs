@@ -11,6 +11,7 @@ use std::path::Path;
 use cablecut::fmi2::CableCut;
 use fmi2_export::Model;
 use fmi2_export::description as d;
+use winch_drive::WinchDrive;
 
 /// One FMU of the workspace: the model and where its files live.
 pub struct Fmu {
@@ -29,6 +30,8 @@ pub struct Fmu {
     pub compiled_guid: &'static str,
     pub documentation: fn() -> String,
     pub variables_markdown: fn() -> String,
+    /// (name, value reference) of every variable of the table.
+    pub variables: fn() -> Vec<(String, u32)>,
     /// Checks the table for what the XML must not get wrong.
     pub check_table: fn() -> Result<(), String>,
     /// Runs the built library at the path through its fmi2 functions; what it found, for
@@ -56,21 +59,38 @@ impl Fmu {
             compiled_guid: M::info().guid,
             documentation: d::documentation::<M>,
             variables_markdown: d::variables_markdown::<M>,
+            variables: names::<M>,
             check_table: d::check_table::<M>,
             self_check,
         }
     }
 }
 
-/// Every FMU the packager builds.
+/// (name, value reference) of the variables of model `M`.
+fn names<M: Model>() -> Vec<(String, u32)> {
+    M::variables().iter().map(|v| (v.name.clone(), v.vr)).collect()
+}
+
+/// Every FMU the packager builds. A model's package is the one whose `cdylib` holds its
+/// exports; the packager links only the model crates (WinchDrive's exports live in
+/// `winch-drive-fmi2`, so that they do not clash with CableCut's in this binary).
 pub fn fmus() -> Vec<Fmu> {
-    vec![Fmu::of::<CableCut>(
-        "cablecut",
-        "cablecut",
-        "modelDescription/modelDescription.xml",
-        "docs/variables.md",
-        run::cablecut_check,
-    )]
+    vec![
+        Fmu::of::<CableCut>(
+            "cablecut",
+            "cablecut",
+            "modelDescription/modelDescription.xml",
+            "docs/variables.md",
+            run::cablecut_check,
+        ),
+        Fmu::of::<WinchDrive>(
+            "winch-drive-fmi2",
+            "winch_drive_fmi2",
+            "models/winch-drive/modelDescription/modelDescription.xml",
+            "docs/winch-drive-variables.md",
+            run::winch_drive_check,
+        ),
+    ]
 }
 
 /// CableCut's modelDescription.xml as generated from its table.

@@ -1,6 +1,6 @@
 //! `cargo run --release -p fmu`: for every FMU of the workspace, builds its cdylib in release
 //! mode (stripped), writes target/fmu/<modelIdentifier>.fmu, then loads the library as a host
-//! does and runs it through its fmi2 functions (for CableCut: the paper's Section 3 scenario).
+//! does and runs it through its fmi2 functions (for CableCut: the paper's Section 3 scenario; for WinchDrive: a current-loop step).
 //! `--bless` rewrites each committed modelDescription.xml and docs/variables.md from the
 //! variable tables (then rebuild, so the new GUIDs are compiled in).
 

@@ -38,10 +38,52 @@ fn variable_docs_are_current_and_tables_valid() {
         );
         // Every variable of the table is listed, with its value reference.
         let xml = (f.model_description)();
-        for v in table() {
-            assert!(committed.contains(&format!("| `{}` | {} |", v.name, v.vr)), "{} is not listed", v.name);
-            assert!(xml.contains(&format!("name=\"{}\"", v.name)));
+        for (name, vr) in (f.variables)() {
+            assert!(committed.contains(&format!("| `{name}` | {vr} |")), "{}: {name} is not listed", f.identifier);
+            assert!(xml.contains(&format!("name=\"{name}\"")));
         }
+    }
+}
+
+/// Every FMU's committed modelDescription.xml is what its table generates, and the GUID
+/// compiled into its model crate is the XML's content GUID.
+#[test]
+fn every_committed_model_description_is_current() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+    let ids: Vec<&str> = fmu::fmus().iter().map(|f| f.identifier).collect();
+    assert_eq!(ids, ["CableCut", "WinchDrive"]);
+    for f in fmu::fmus() {
+        let path = format!("{root}/{}", f.committed_xml);
+        let committed = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+        assert!(
+            committed == (f.model_description)(),
+            "{} differs from {}'s variable table: run `cargo run -p fmu -- --bless`",
+            f.committed_xml,
+            f.identifier
+        );
+        assert_eq!(f.compiled_guid, (f.content_guid)(), "{}: rebuild after --bless", f.identifier);
+    }
+}
+
+/// WinchDrive's outputs are functions of the drives' state: no output depends on an input,
+/// so CableCut ↔ WinchDrive has no algebraic loop; its default experiment is 0 … 10 s by 1 ms.
+#[test]
+fn winch_drive_outputs_have_no_direct_feedthrough() {
+    let f = fmu::fmus().into_iter().find(|f| f.identifier == "WinchDrive").unwrap();
+    let els = walk(&(f.model_description)());
+    let unknowns: Vec<&BTreeMap<String, String>> =
+        els.iter().filter(|(p, _)| p.ends_with("ModelStructure/Outputs/Unknown")).map(|(_, a)| a).collect();
+    let outputs =
+        els.iter().filter(|(p, a)| p.ends_with("ModelVariables/ScalarVariable") && a["causality"] == "output").count();
+    assert_eq!(unknowns.len(), outputs);
+    assert_eq!(outputs, 4 * 9);
+    for a in unknowns {
+        assert_eq!(a["dependencies"], "", "output {} depends on inputs", a["index"]);
+    }
+    let de = &els.iter().find(|(p, _)| p.ends_with("/DefaultExperiment")).unwrap().1;
+    assert_eq!((de["startTime"].as_str(), de["stopTime"].as_str(), de["stepSize"].as_str()), ("0", "10", "0.001"));
+    for name in ["drive[1].torqueDemand", "drive[4].speed", "motor.torqueConstant", "drive[2].saturated"] {
+        assert!(els.iter().any(|(_, a)| a.get("name").is_some_and(|n| n == name)), "{name}");
     }
 }
 
