@@ -99,7 +99,9 @@ pub fn paper_run(path: &Path, guid: &str, stop: f64, h: f64) -> Result<Summary, 
 
 /// The packager's self-check of WinchDrive: a torque step on drive[1] at rest and the paper's
 /// peak (1078.6 N·m at 4.1 rad/s) on drive[2], read every T_s/16: the 63 % rise time against
-/// 1/ω_c, the final torques, and the energy balance from the outputs.
+/// 1/ω_c, the torques after 50 ms, and the energy balance from the outputs. Drive 2's step
+/// starts at the voltage limit (K_p·19.6 A on top of 225 V back-EMF): after it the integrator
+/// catches up with the electrical time constant L/R = 10 ms, so the check waits 5 L/R.
 pub fn winch_drive_check(so: &Path, guid: &str) -> Result<String, String> {
     let lib = Library::open(so)?;
     // SAFETY: an FMU's library; its fmi2 symbols have the signatures of FMI 2.0.
@@ -111,7 +113,7 @@ pub fn winch_drive_check(so: &Path, guid: &str) -> Result<String, String> {
     let check = |what: &str, s: fmi2Status| {
         if s == fmi2Status::fmi2OK { Ok(()) } else { Err(format!("{what} returned status {}", s as i32)) }
     };
-    let stop = 0.02;
+    let stop = 0.05;
     check("fmi2SetupExperiment", fmu.setup(0.0, Some(stop)))?;
     check("fmi2EnterInitializationMode", fmu.enter_init())?;
     let demands = [(800.0, 0.0), (1078.6, 4.1)];
