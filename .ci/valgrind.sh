@@ -32,7 +32,7 @@ fi
 
 REQUESTED=("$@")
 if [ ${#REQUESTED[@]} -eq 0 ]; then
-    REQUESTED=(fmi2_conformance conformance_toy platform_vibration_conformance fmi2_misuse fmi2_state fmi2_behaviour fmi2_abi memory_cycles proptest_ffi fmpy)
+    REQUESTED=(fmi2_conformance conformance_toy platform_vibration_conformance winch_drive_conformance fmi2_misuse fmi2_state fmi2_behaviour fmi2_abi memory_cycles proptest_ffi fmpy)
 fi
 TESTS=()
 FMPY=0
