@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WinchDrive" guid="{0382e00d-92c2-5a88-b6b0-3de954d84a36}" description="Four winch drives of a cable-driven parallel manipulator: per wire a PM servo motor behind a gear, a digital PI current loop tuned from its bandwidth, bus-voltage and current limits with anti-windup; delivered spool torque, current, voltage, electrical power and energy" author="cablecut" version="0.1.0" generationTool="cablecut fmu packager 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="WinchDrive" guid="{8be53476-c5c4-d4aa-282d-511812414850}" description="Four winch drives of a cable-driven parallel manipulator: per wire a PM servo motor behind a gear, a digital PI current loop tuned from its bandwidth, bus-voltage and current limits with anti-windup; delivered spool torque, current, voltage, electrical power and energy" author="cablecut" version="0.1.0" generationTool="cablecut fmu packager 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="WinchDrive" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -80,142 +80,144 @@
     <ScalarVariable name="drive.antiWindup" valueReference="9" description="conditional integration: the integrator holds while the voltage is limited and its error points further into the limit" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[1].torqueDemand" valueReference="10" description="torque wanted at spool 1 (CableCut&apos;s wire[1].motorTorque)" causality="input" variability="continuous">
+    <ScalarVariable name="drive.startSettled" valueReference="10" description="start in steady state: at initialization each drive already carries the current and voltage that hold the demand and speed its inputs have then (the winch holds the load when the run starts); false: de-energized drives, i = 0" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="drive[1].torqueDemand" valueReference="11" description="torque wanted at spool 1 (CableCut&apos;s wire[1].motorTorque)" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[1].speed" valueReference="11" description="spool 1 speed (CableCut&apos;s wire[1].spoolSpeed); the motor turns gear.ratio times faster" causality="input" variability="continuous">
+    <ScalarVariable name="drive[1].speed" valueReference="12" description="spool 1 speed (CableCut&apos;s wire[1].spoolSpeed); the motor turns gear.ratio times faster" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[2].torqueDemand" valueReference="12" description="torque wanted at spool 2 (CableCut&apos;s wire[2].motorTorque)" causality="input" variability="continuous">
+    <ScalarVariable name="drive[2].torqueDemand" valueReference="13" description="torque wanted at spool 2 (CableCut&apos;s wire[2].motorTorque)" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[2].speed" valueReference="13" description="spool 2 speed (CableCut&apos;s wire[2].spoolSpeed); the motor turns gear.ratio times faster" causality="input" variability="continuous">
+    <ScalarVariable name="drive[2].speed" valueReference="14" description="spool 2 speed (CableCut&apos;s wire[2].spoolSpeed); the motor turns gear.ratio times faster" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[3].torqueDemand" valueReference="14" description="torque wanted at spool 3 (CableCut&apos;s wire[3].motorTorque)" causality="input" variability="continuous">
+    <ScalarVariable name="drive[3].torqueDemand" valueReference="15" description="torque wanted at spool 3 (CableCut&apos;s wire[3].motorTorque)" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[3].speed" valueReference="15" description="spool 3 speed (CableCut&apos;s wire[3].spoolSpeed); the motor turns gear.ratio times faster" causality="input" variability="continuous">
+    <ScalarVariable name="drive[3].speed" valueReference="16" description="spool 3 speed (CableCut&apos;s wire[3].spoolSpeed); the motor turns gear.ratio times faster" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[4].torqueDemand" valueReference="16" description="torque wanted at spool 4 (CableCut&apos;s wire[4].motorTorque)" causality="input" variability="continuous">
+    <ScalarVariable name="drive[4].torqueDemand" valueReference="17" description="torque wanted at spool 4 (CableCut&apos;s wire[4].motorTorque)" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[4].speed" valueReference="17" description="spool 4 speed (CableCut&apos;s wire[4].spoolSpeed); the motor turns gear.ratio times faster" causality="input" variability="continuous">
+    <ScalarVariable name="drive[4].speed" valueReference="18" description="spool 4 speed (CableCut&apos;s wire[4].spoolSpeed); the motor turns gear.ratio times faster" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[1].torque" valueReference="18" description="N k_t i: torque delivered at spool 1 (to CableCut&apos;s wire[1].driveTorque)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[1].torque" valueReference="19" description="N k_t i: torque delivered at spool 1 (to CableCut&apos;s wire[1].driveTorque)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[1].current" valueReference="19" description="i: motor current" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[1].current" valueReference="20" description="i: motor current" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[1].voltage" valueReference="20" description="v: terminal voltage applied over the last control period before this communication point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[1].voltage" valueReference="21" description="v: terminal voltage applied over the last control period before this communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[1].power" valueReference="21" description="v i: electrical power into the motor at this communication point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[1].power" valueReference="22" description="v i: electrical power into the motor at this communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[1].energy" valueReference="22" description="integral of v i dt since the start: electrical energy into the motor" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[1].energy" valueReference="23" description="integral of v i dt since the start: electrical energy into the motor" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[1].saturated" valueReference="23" description="during the last communication step, some of the voltage applied came from a sample whose current reference or voltage was limited" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="drive[1].saturated" valueReference="24" description="during the last communication step, some of the voltage applied came from a sample whose current reference or voltage was limited" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="drive[1].currentReference" valueReference="24" description="i*: current reference of the last control sample, T*/(N k_t) clamped to +-drive.currentLimit" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[1].currentReference" valueReference="25" description="i*: current reference of the last control sample, T*/(N k_t) clamped to +-drive.currentLimit" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[1].copperLoss" valueReference="25" description="integral of R i^2 dt since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[1].copperLoss" valueReference="26" description="integral of R i^2 dt since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[1].mechanicalEnergy" valueReference="26" description="integral of T omega dt since the start: energy delivered at the spool" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[1].mechanicalEnergy" valueReference="27" description="integral of T omega dt since the start: energy delivered at the spool" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[2].torque" valueReference="27" description="N k_t i: torque delivered at spool 2 (to CableCut&apos;s wire[2].driveTorque)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[2].torque" valueReference="28" description="N k_t i: torque delivered at spool 2 (to CableCut&apos;s wire[2].driveTorque)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[2].current" valueReference="28" description="i: motor current" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[2].current" valueReference="29" description="i: motor current" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[2].voltage" valueReference="29" description="v: terminal voltage applied over the last control period before this communication point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[2].voltage" valueReference="30" description="v: terminal voltage applied over the last control period before this communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[2].power" valueReference="30" description="v i: electrical power into the motor at this communication point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[2].power" valueReference="31" description="v i: electrical power into the motor at this communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[2].energy" valueReference="31" description="integral of v i dt since the start: electrical energy into the motor" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[2].energy" valueReference="32" description="integral of v i dt since the start: electrical energy into the motor" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[2].saturated" valueReference="32" description="during the last communication step, some of the voltage applied came from a sample whose current reference or voltage was limited" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="drive[2].saturated" valueReference="33" description="during the last communication step, some of the voltage applied came from a sample whose current reference or voltage was limited" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="drive[2].currentReference" valueReference="33" description="i*: current reference of the last control sample, T*/(N k_t) clamped to +-drive.currentLimit" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[2].currentReference" valueReference="34" description="i*: current reference of the last control sample, T*/(N k_t) clamped to +-drive.currentLimit" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[2].copperLoss" valueReference="34" description="integral of R i^2 dt since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[2].copperLoss" valueReference="35" description="integral of R i^2 dt since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[2].mechanicalEnergy" valueReference="35" description="integral of T omega dt since the start: energy delivered at the spool" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[2].mechanicalEnergy" valueReference="36" description="integral of T omega dt since the start: energy delivered at the spool" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[3].torque" valueReference="36" description="N k_t i: torque delivered at spool 3 (to CableCut&apos;s wire[3].driveTorque)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[3].torque" valueReference="37" description="N k_t i: torque delivered at spool 3 (to CableCut&apos;s wire[3].driveTorque)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[3].current" valueReference="37" description="i: motor current" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[3].current" valueReference="38" description="i: motor current" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[3].voltage" valueReference="38" description="v: terminal voltage applied over the last control period before this communication point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[3].voltage" valueReference="39" description="v: terminal voltage applied over the last control period before this communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[3].power" valueReference="39" description="v i: electrical power into the motor at this communication point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[3].power" valueReference="40" description="v i: electrical power into the motor at this communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[3].energy" valueReference="40" description="integral of v i dt since the start: electrical energy into the motor" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[3].energy" valueReference="41" description="integral of v i dt since the start: electrical energy into the motor" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[3].saturated" valueReference="41" description="during the last communication step, some of the voltage applied came from a sample whose current reference or voltage was limited" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="drive[3].saturated" valueReference="42" description="during the last communication step, some of the voltage applied came from a sample whose current reference or voltage was limited" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="drive[3].currentReference" valueReference="42" description="i*: current reference of the last control sample, T*/(N k_t) clamped to +-drive.currentLimit" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[3].currentReference" valueReference="43" description="i*: current reference of the last control sample, T*/(N k_t) clamped to +-drive.currentLimit" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[3].copperLoss" valueReference="43" description="integral of R i^2 dt since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[3].copperLoss" valueReference="44" description="integral of R i^2 dt since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[3].mechanicalEnergy" valueReference="44" description="integral of T omega dt since the start: energy delivered at the spool" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[3].mechanicalEnergy" valueReference="45" description="integral of T omega dt since the start: energy delivered at the spool" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[4].torque" valueReference="45" description="N k_t i: torque delivered at spool 4 (to CableCut&apos;s wire[4].driveTorque)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[4].torque" valueReference="46" description="N k_t i: torque delivered at spool 4 (to CableCut&apos;s wire[4].driveTorque)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[4].current" valueReference="46" description="i: motor current" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[4].current" valueReference="47" description="i: motor current" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[4].voltage" valueReference="47" description="v: terminal voltage applied over the last control period before this communication point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[4].voltage" valueReference="48" description="v: terminal voltage applied over the last control period before this communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="V"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[4].power" valueReference="48" description="v i: electrical power into the motor at this communication point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[4].power" valueReference="49" description="v i: electrical power into the motor at this communication point" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[4].energy" valueReference="49" description="integral of v i dt since the start: electrical energy into the motor" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[4].energy" valueReference="50" description="integral of v i dt since the start: electrical energy into the motor" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[4].saturated" valueReference="50" description="during the last communication step, some of the voltage applied came from a sample whose current reference or voltage was limited" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="drive[4].saturated" valueReference="51" description="during the last communication step, some of the voltage applied came from a sample whose current reference or voltage was limited" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="drive[4].currentReference" valueReference="51" description="i*: current reference of the last control sample, T*/(N k_t) clamped to +-drive.currentLimit" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[4].currentReference" valueReference="52" description="i*: current reference of the last control sample, T*/(N k_t) clamped to +-drive.currentLimit" causality="output" variability="continuous" initial="calculated">
       <Real unit="A"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[4].copperLoss" valueReference="52" description="integral of R i^2 dt since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[4].copperLoss" valueReference="53" description="integral of R i^2 dt since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="drive[4].mechanicalEnergy" valueReference="53" description="integral of T omega dt since the start: energy delivered at the spool" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive[4].mechanicalEnergy" valueReference="54" description="integral of T omega dt since the start: energy delivered at the spool" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
       <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
@@ -251,9 +253,9 @@
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="19"/>
       <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
@@ -289,6 +291,7 @@
       <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
+      <Unknown index="55"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -47,6 +47,9 @@ pub struct Params {
     /// Conditional integration: the integrator holds while the voltage is limited and its
     /// error would drive it further into the limit.
     pub anti_windup: bool,
+    /// Start in steady state on the demands and speeds given at initialization
+    /// ([`Drives::settle`]); false: de-energized.
+    pub start_settled: bool,
 }
 
 impl Default for Params {
@@ -65,6 +68,7 @@ impl Default for Params {
             control_period: 62.5e-6,
             feedforward: true,
             anti_windup: true,
+            start_settled: true,
         }
     }
 }
@@ -222,6 +226,24 @@ impl Channel {
         0.5 * p.motor.inductance * self.current * self.current
     }
 
+    /// The steady state for demand `d` held: i = i* (clamped to the limit), v = R i + k_e ω_m
+    /// within the voltage limit (where the limit binds, the current that voltage holds), and
+    /// the integrator that makes the next sample apply v again (eqs. 1 and 3 at rest).
+    fn settle(&mut self, c: &Controller, d: &Demand) {
+        let p = &c.params;
+        let (kt, n, r) = (p.motor.torque_constant, p.gear_ratio, p.motor.resistance);
+        let reference = (d.torque / (n * kt)).clamp(-p.current_limit, p.current_limit);
+        let emf = kt * n * d.speed;
+        let wanted = r * reference + emf;
+        let voltage = wanted.clamp(-c.voltage_limit, c.voltage_limit);
+        let current = if voltage == wanted { reference } else { (voltage - emf) / r };
+        let feedforward = if p.feedforward { emf } else { 0.0 };
+        self.integrator = voltage - feedforward - c.kp * (reference - current);
+        self.current = current;
+        self.voltage = voltage;
+        self.reference = reference;
+    }
+
     /// One sample of the current loop (eqs. 3–5) at speed ω and torque demand T*.
     fn sample(&mut self, c: &Controller, d: &Demand) {
         let p = &c.params;
@@ -341,6 +363,13 @@ impl Drives {
     /// De-energized drives (i = 0, v = 0) whose first sample falls at `origin`.
     pub fn new(origin: f64) -> Self {
         Self { origin, ..Self::default() }
+    }
+
+    /// Every channel in the steady state of its demand (a winch holding its load at the start).
+    pub fn settle(&mut self, c: &Controller, demand: &[Demand; CHANNELS]) {
+        for (ch, d) in self.channels.iter_mut().zip(demand) {
+            ch.settle(c, d);
+        }
     }
 
     /// Advances from `t` to `t1` with the demands held: samples of the loop at

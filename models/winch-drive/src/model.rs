@@ -112,7 +112,7 @@ impl Model for WinchDrive {
             CurrentReference(i) => ch(i).reference,
             CopperLoss(i) => ch(i).energy.copper,
             MechanicalEnergy(i) => ch(i).energy.mechanical,
-            Feedforward | AntiWindup | Saturated(_) => return None,
+            Feedforward | AntiWindup | StartSettled | Saturated(_) => return None,
         })
     }
 
@@ -139,6 +139,7 @@ impl Model for WinchDrive {
         Some(match var.key {
             Key::Feedforward => self.params.feedforward,
             Key::AntiWindup => self.params.anti_windup,
+            Key::StartSettled => self.params.start_settled,
             Key::Saturated(i) => self.drives.channels[i].saturated,
             _ => return None,
         })
@@ -148,17 +149,21 @@ impl Model for WinchDrive {
         match var.key {
             Key::Feedforward => self.params.feedforward = v,
             Key::AntiWindup => self.params.anti_windup = v,
+            Key::StartSettled => self.params.start_settled = v,
             _ => return Err(no_value(var)),
         }
         Ok(())
     }
 
-    /// Validates the parameters, derives the loop's gains, and starts de-energized drives
-    /// whose first sample falls at the start time.
+    /// Validates the parameters, derives the loop's gains, and starts the drives (settled
+    /// on the inputs as set, or de-energized) with their first sample at the start time.
     fn initialize(&mut self, cx: &Context) -> Outcome {
         let c = self.params.controller().map_err(|e| Failure::error(e.to_string()))?;
         self.controller = Some(c);
         self.drives = Drives::new(cx.time);
+        if self.params.start_settled {
+            self.drives.settle(&c, &self.demand);
+        }
         if cx.log.events_on() {
             cx.log.event(&format!(
                 "current loop: K_p = {:.4} V/A, K_i = {:.4} V/(A.s), closed-loop pole {:.6} per {} s, voltage limit {} V",

@@ -24,6 +24,7 @@ pub enum Key {
     ControlPeriod,
     Feedforward,
     AntiWindup,
+    StartSettled,
     // Inputs
     TorqueDemand(usize),
     Speed(usize),
@@ -154,6 +155,9 @@ pub fn table() -> Vec<Variable> {
     t.push("drive.antiWindup", Type::Boolean, Causality::Parameter, AntiWindup)
         .describe("conditional integration: the integrator holds while the voltage is limited and its error points further into the limit")
         .field("drive.antiWindup");
+    t.push("drive.startSettled", Type::Boolean, Causality::Parameter, StartSettled)
+        .describe("start in steady state: at initialization each drive already carries the current and voltage that hold the demand and speed its inputs have then (the winch holds the load when the run starts); false: de-energized drives, i = 0")
+        .field("drive.startSettled");
 
     for i in 0..CHANNELS {
         let w = i + 1;

@@ -115,12 +115,13 @@ fn a_run_through_the_exports_is_the_physics() {
     fmu.assert_log_clean();
 }
 
-/// Outputs are the drives' state: setting inputs (in initialization mode and between steps)
-/// changes no output until the next fmi2DoStep.
+/// Outputs are the drives' state: setting inputs (in initialization mode, de-energized
+/// start, and between steps) changes no output until the next fmi2DoStep.
 #[test]
 fn outputs_do_not_change_between_set_and_get() {
     let fmu = instance("feedthrough");
     assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.set_boolean(vr("drive.startSettled"), false), fmi2OK);
     assert_eq!(fmu.enter_init(), fmi2OK);
     let before = outputs(&fmu);
     set_demand(&fmu, &demand(3));
@@ -247,4 +248,40 @@ fn steps_that_cannot_be_computed_are_discarded() {
     let status: fmi2Status = fmu.do_step(0.0, 1e-3);
     assert_eq!(status, fmi2Discard);
     fmu.assert_logged(fmi2Discard, &["no longer finite"]);
+}
+
+/// drive.startSettled (the default): at fmi2ExitInitializationMode each drive carries the
+/// steady state of the demand and speed set during initialization, i = T*/(N k_t) and
+/// v = R i + N k_t ω (v within the limit), and holding that demand keeps it to round-off.
+#[test]
+fn settled_start_holds_the_initial_demand() {
+    let fmu = instance("settled");
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    let d = [
+        Demand { torque: 264.1, speed: -4.0 },
+        Demand { torque: 0.3, speed: 0.0 },
+        Demand { torque: 0.1, speed: 1.5 },
+        Demand { torque: -80.0, speed: 3.3 },
+    ];
+    set_demand(&fmu, &d);
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    let p = Params::default();
+    let (kt, n, r) = (p.motor.torque_constant, p.gear_ratio, p.motor.resistance);
+    let read = |w: usize, q: &str| fmu.reals(&[vr(&format!("drive[{w}].{q}"))]).1[0];
+    for step in 0..=100 {
+        if step > 0 {
+            assert_eq!(fmu.do_step((step - 1) as f64 * 1e-3, 1e-3), fmi2OK);
+        }
+        for (k, d) in d.iter().enumerate() {
+            let w = k + 1;
+            let i = d.torque / (n * kt);
+            let tol = if step == 0 { 1e-15 } else { 1e-9 };
+            assert!((read(w, "torque") - d.torque).abs() <= tol * d.torque.abs().max(1.0), "drive[{w}] step {step}");
+            assert!((read(w, "current") - i).abs() <= tol * i.abs().max(1e-3), "drive[{w}] step {step}");
+            let v = r * i + kt * n * d.speed;
+            assert!((read(w, "voltage") - v).abs() <= 1e-9 * v.abs().max(1.0), "drive[{w}] step {step}");
+        }
+    }
+    fmu.assert_log_clean();
 }
