@@ -114,9 +114,5 @@
             <Variable simulator="CableCut" name="tool.y"/>
             <Variable simulator="PlatformVibration" name="tool.y"/>
         </VariableConnection>
-        <VariableConnection>
-            <Variable simulator="PlatformVibration" name="deviation.depth"/>
-            <Variable simulator="CableCut" name="cut.depthDeviation"/>
-        </VariableConnection>
     </Connections>
 </OspSystemStructure>

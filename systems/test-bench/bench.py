@@ -20,7 +20,8 @@ of the last communication point: Jacobi):
     CableCut --wire[i].motorTorque, wire[i].spoolSpeed--> WinchDrive
     WinchDrive --drive[i].torque--> CableCut (wire[i].driveTorque, drive.feedback = true)
     CableCut --stiffness.*, wrench.unbalanced.*, platform.x/y, tool.x/y--> PlatformVibration
-    PlatformVibration --deviation.depth--> CableCut (cut.depthDeviation)
+    (PlatformVibration --deviation.depth--> CableCut's cut.depthDeviation: only with
+     run.py --depth-loop and steps of 0.25 ms or less, see DEPTH_LOOP)
 
 No output of any of the three depends directly on an input that closes a loop (the
 ModelStructure of each says so), so there is no algebraic loop: each loop carries a delay of
@@ -65,21 +66,27 @@ for _c in ("Fx", "Fy", "Mz"):
     CONNECTIONS.append((CABLECUT, f"wrench.unbalanced.{_c}", VIBRATION, f"excitation.{_c}"))
 for _v in ("platform.x", "platform.y", "tool.x", "tool.y"):
     CONNECTIONS.append((CABLECUT, _v, VIBRATION, _v))
-# The depth loop: the vibration's depth deviation changes the chip CableCut cuts.
+# The depth loop: the vibration's depth deviation changes the chip CableCut cuts. Not part
+# of the bench files: closed through a communication step's delay it is stable only for
+# steps up to about 0.25 ms (docs/test-bench.md, "The depth loop"); run.py --depth-loop
+# closes it.
 DEPTH_LOOP = (VIBRATION, "deviation.depth", CABLECUT, "cut.depthDeviation")
-CONNECTIONS.append(DEPTH_LOOP)
 
 # Parameters the bench sets (FMU, variable, type, value).
 PARAMETERS: list[tuple[str, str, str, object]] = [
     (CABLECUT, "drive.feedback", "Boolean", True),
 ]
 
+# The name of the SSD's parameter set: Ecos applies the set named at init (ecospy
+# EcosSimulation.init(parameter_set=...)), FMPy's simulate_ssp the set it is given.
+PARAMETER_SET = "initialValues"
+
 # Outputs the masters record beyond the connected ones (for the figures and the answers).
 OBSERVED: dict[str, list[str]] = {
     CABLECUT: ["cut.force", "cut.depthError"]
     + [f"wire[{i}].tension" for i in range(1, WIRES + 1)],
     DRIVE: [f"drive[{i}].{q}" for i in range(1, WIRES + 1) for q in ("current", "voltage", "power", "energy")],
-    VIBRATION: ["deviation.x", "deviation.y", "deviation.phi", "deviation.normal"],
+    VIBRATION: ["deviation.depth", "deviation.x", "deviation.y", "deviation.phi", "deviation.normal"],
 }
 OBSERVED_BOOLEAN: dict[str, list[str]] = {
     CABLECUT: ["cut.active"],
@@ -87,8 +94,8 @@ OBSERVED_BOOLEAN: dict[str, list[str]] = {
 }
 
 
-def connections(depth_loop: bool = True) -> list[tuple[str, str, str, str]]:
-    return [c for c in CONNECTIONS if depth_loop or c != DEPTH_LOOP]
+def connections(depth_loop: bool = False) -> list[tuple[str, str, str, str]]:
+    return CONNECTIONS + [DEPTH_LOOP] if depth_loop else list(CONNECTIONS)
 
 
 def outputs_of(fmu: str) -> list[str]:
@@ -177,7 +184,7 @@ def system_structure_ssd() -> str:
             out.append("        <ssd:ParameterBindings>")
             out.append("          <ssd:ParameterBinding>")
             out.append("            <ssd:ParameterValues>")
-            out.append(f'              <ssv:ParameterSet version="1.0" name="{f}">')
+            out.append(f'              <ssv:ParameterSet version="1.0" name="{PARAMETER_SET}">')
             out.append("                <ssv:Parameters>")
             for _, name, ty, value in params:
                 v = str(value).lower() if ty == "Boolean" else _fmt(value) if ty == "Real" else str(value)

@@ -88,7 +88,7 @@ def ecos(d: Path, stop: float) -> dict[str, np.ndarray]:
     from ecospy import EcosSimulation
 
     sim = EcosSimulation(ssp_path=str(d / "TestBench.ssp"), step_size=bench.STEP)
-    sim.init()
+    sim.init(parameter_set=bench.PARAMETER_SET)
     n = _n_steps(stop)
     out = {c: np.empty(n) for c in COMPARED}
     t = np.empty(n)

@@ -2,7 +2,7 @@
 together (bench.py holds the connections), a CSV of every connected and observed output,
 the figures, and the answers of docs/test-bench.md.
 
-    python3 systems/test-bench/run.py [--out DIR] [--step H] [--stop T] [--no-depth-loop]
+    python3 systems/test-bench/run.py [--out DIR] [--step H] [--stop T] [--depth-loop]
                                       [--set FMU.variable=VALUE ...]
                                       [--sweep FMU.variable=V1,V2,...] [--no-plots]
 
@@ -87,7 +87,7 @@ def simulate(
     step: float = bench.STEP,
     stop: float = bench.STOP,
     overrides: list[tuple[str, str, object]] = (),
-    depth_loop: bool = True,
+    depth_loop: bool = False,
 ) -> np.ndarray:
     """Runs the bench; a structured array: time_s, then FMU.variable for every output read."""
     links = bench.connections(depth_loop)
@@ -185,24 +185,35 @@ def answers(r: np.ndarray, entry_window: float = 0.05) -> dict:
     t = r["time_s"]
     cut = cut_window(r)
     out: dict = {"step_s": float(t[1] - t[0]), "stop_s": float(t[-1]), "cut_window_s": cut}
-    err = np.stack(
-        [r[f"CableCut.wire[{i}].motorTorque"] - r[f"WinchDrive.drive[{i}].torque"] for i in range(1, bench.WIRES + 1)]
-    )
     demand = np.stack([r[f"CableCut.wire[{i}].motorTorque"] for i in range(1, bench.WIRES + 1)])
+    delivered = np.stack([r[f"WinchDrive.drive[{i}].torque"] for i in range(1, bench.WIRES + 1)])
+    # What CableCut sees at t_n: the demand of t_n against the torque the drive delivered
+    # having been given the demand of t_n-1 (the communication step's delay included) ...
+    seen = demand - delivered
+    # ... and the drive's own lag: what it delivered at t_n+1 against what it was given at t_n.
+    own = np.zeros_like(seen)
+    own[:, 1:] = delivered[:, 1:] - demand[:, :-1]
     if cut is not None:
         w = (t >= cut[0]) & (t <= cut[0] + entry_window)
-        k = int(np.argmax(np.max(np.abs(err[:, w]), axis=0)))
-        wire = int(np.argmax(np.abs(err[:, w][:, k])))
-        out["entry_tracking_error_nm"] = float(np.abs(err[wire, w][k]))
-        out["entry_tracking_error_wire"] = wire + 1
-        out["entry_tracking_error_time_s"] = float(t[w][k])
-        out["entry_tracking_error_relative"] = float(np.abs(err[wire, w][k]) / max(1e-12, np.abs(demand[wire, w][k])))
+        k0 = int(np.flatnonzero(w)[0])
+        jump = np.abs(demand[:, k0] - demand[:, k0 - 1])
+        out["entry_demand_step_nm"] = float(jump.max())
+        out["entry_demand_step_wire"] = int(jump.argmax()) + 1
+        for name, e in (("entry_tracking_error", own), ("entry_error_seen", seen)):
+            ew = np.abs(e[:, w])
+            wire, k = np.unravel_index(int(np.argmax(ew)), ew.shape)
+            out[f"{name}_nm"] = float(ew[wire, k])
+            out[f"{name}_wire"] = int(wire) + 1
+            out[f"{name}_time_s"] = float(t[w][k])
         during = (t >= cut[0]) & (t <= cut[1])
         dev = r["PlatformVibration.deviation.depth"]
         j = int(np.argmax(np.abs(dev[during])))
         out["peak_depth_deviation_m"] = float(dev[during][j])
         out["peak_depth_deviation_time_s"] = float(t[during][j])
-    out["max_tracking_error_nm"] = float(np.max(np.abs(err)))
+        steady = (t >= cut[0] + entry_window) & (t <= cut[1] - entry_window)
+        out["steady_cut_depth_deviation_m"] = float(np.max(np.abs(dev[steady])))
+    out["max_tracking_error_nm"] = float(np.max(np.abs(own)))
+    out["max_error_seen_nm"] = float(np.max(np.abs(seen)))
     cur = np.stack([r[f"WinchDrive.drive[{i}].current"] for i in range(1, bench.WIRES + 1)])
     i_max = np.unravel_index(int(np.argmax(np.abs(cur))), cur.shape)
     out["peak_current_a"] = float(np.abs(cur[i_max]))
@@ -315,7 +326,7 @@ def sweep(fmu_dir: Path, out: Path, spec: str, a) -> None:
     fmu, var, values = parse_assignment(spec)
     results = []
     for v in values.split(","):
-        r = simulate(fmu_dir, a.step, a.stop, a.overrides + [(fmu, var, v)], depth_loop=not a.no_depth_loop)
+        r = simulate(fmu_dir, a.step, a.stop, a.overrides + [(fmu, var, v)], depth_loop=a.depth_loop)
         ans = answers(r)
         ans["value"] = float(v)
         results.append(ans)
@@ -367,7 +378,8 @@ def main() -> int:
     p.add_argument("--step", type=float, default=bench.STEP)
     p.add_argument("--stop", type=float, default=bench.STOP)
     p.add_argument("--set", action="append", default=[], metavar="FMU.variable=VALUE")
-    p.add_argument("--no-depth-loop", action="store_true", help="do not feed deviation.depth back into CableCut")
+    p.add_argument("--depth-loop", action="store_true",
+                   help="feed deviation.depth back into CableCut's cut.depthDeviation (stable for --step <= 2.5e-4)")
     p.add_argument("--sweep", metavar="FMU.variable=V1,V2,...", help="one run per value; answers and a figure")
     p.add_argument("--no-plots", action="store_true")
     a = p.parse_args()
@@ -378,7 +390,7 @@ def main() -> int:
     if a.sweep:
         sweep(fmu_dir, out, a.sweep, a)
         return 0
-    r = simulate(fmu_dir, a.step, a.stop, a.overrides, depth_loop=not a.no_depth_loop)
+    r = simulate(fmu_dir, a.step, a.stop, a.overrides, depth_loop=a.depth_loop)
     write_csv(r, out / "test-bench.csv")
     ans = answers(r)
     (out / "summary.json").write_text(json.dumps(ans, indent=2) + "\n")

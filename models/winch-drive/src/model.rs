@@ -2,6 +2,7 @@
 
 use std::sync::LazyLock;
 
+use fmi2_export::masks::States;
 use fmi2_export::model::no_value;
 use fmi2_export::status::ok;
 use fmi2_export::variables::Variables;
@@ -84,8 +85,18 @@ impl Model for WinchDrive {
         }
     }
 
-    /// The outputs are the state's: nothing to compute, and nothing a Set changes.
-    fn update_outputs(&mut self, _cx: &Context) -> Result<(), Failure> {
+    /// The outputs are the state's: nothing to compute, and nothing a Set changes once
+    /// stepping. In Initialization Mode with drive.startSettled they are the settled state of
+    /// the inputs as set so far, what fmi2ExitInitializationMode will start from: a master
+    /// that propagates the initial values (libcosim, Ecos, run.py) hands CableCut the torques
+    /// the drives will hold at the start.
+    fn update_outputs(&mut self, cx: &Context) -> Result<(), Failure> {
+        if cx.state == States::INITIALIZATION_MODE && self.params.start_settled {
+            self.drives = Drives::new(cx.time);
+            if let Ok(c) = self.params.controller() {
+                self.drives.settle(&c, &self.demand);
+            }
+        }
         Ok(())
     }
 

@@ -285,3 +285,20 @@ fn settled_start_holds_the_initial_demand() {
     }
     fmu.assert_log_clean();
 }
+
+/// In Initialization Mode the outputs already show the settled start of the inputs as set
+/// (what a master propagating initial values hands on), and exiting keeps exactly them.
+#[test]
+fn initialization_mode_outputs_are_the_settled_start() {
+    let fmu = instance("init-outputs");
+    assert_eq!(fmu.setup(0.0, None), fmi2OK);
+    assert_eq!(fmu.enter_init(), fmi2OK);
+    let torque = vr("drive[2].torque");
+    assert_eq!(fmu.reals(&[torque]).1[0], 0.0);
+    set_demand(&fmu, &demand(0));
+    let during = outputs(&fmu);
+    let t = fmu.reals(&[torque]).1[0];
+    assert!((t - demand(0)[1].torque).abs() <= 1e-12 * t.abs(), "{t}");
+    assert_eq!(fmu.exit_init(), fmi2OK);
+    assert_eq!(outputs(&fmu), during);
+}
