@@ -4,7 +4,8 @@ the figures, and the answers of docs/test-bench.md.
 
     python3 systems/test-bench/run.py [--out DIR] [--step H] [--stop T] [--depth-loop]
                                       [--set FMU.variable=VALUE ...]
-                                      [--sweep FMU.variable=V1,V2,...] [--no-plots]
+                                      [--sweep FMU.variable=V1,V2,...] [--convergence]
+                                      [--no-plots]
 
 Algorithm (the one libcosim, Ecos and the container use, so that they can agree):
 initialization propagates CableCut's outputs to the partners' inputs and theirs back while
@@ -364,11 +365,45 @@ def sweep(fmu_dir: Path, out: Path, spec: str, a) -> None:
             ax.set_xscale("log")
             ax.set_ylabel(label)
             ax.grid(alpha=0.3, which="both")
+        unit = next((v.unit for v in read_model_description(str(fmu_dir / f"{fmu}.fmu")).modelVariables
+                     if v.name == var), None)
         for ax in axes[-1]:
-            ax.set_xlabel(f"{fmu}.{var}")
+            ax.set_xlabel(f"{fmu}.{var}" + (f" ({unit})" if unit else ""))
         fig.suptitle(f"Test bench vs {fmu}.{var} (step {a.step} s)")
         _save(fig, out / "sweep.svg")
     print(f"wrote {out / 'sweep.csv'}, {out / 'sweep.json'}")
+
+
+# An ideal drive: a current loop far faster than any communication step, no limits.
+IDEAL = [
+    (bench.DRIVE, "drive.bandwidth", 2e4),
+    (bench.DRIVE, "drive.controlPeriod", 1e-6),
+    (bench.DRIVE, "drive.currentLimit", 1e6),
+    (bench.DRIVE, "drive.busVoltage", 1e7),
+]
+
+
+def convergence(fmu_dir: Path, out: Path, steps=(1e-3, 5e-4, 2.5e-4, 1e-4, 5e-5), stop: float = 3.5) -> list[dict]:
+    """The cut's entry (0 … stop) at each communication step, with the default and an ideal
+    drive: how much of the answers is the step's delay."""
+    rows = []
+    for h in steps:
+        for name, over in (("default", []), ("ideal", IDEAL)):
+            a = answers(simulate(fmu_dir, step=h, stop=stop, overrides=over))
+            rows.append({
+                "step_s": h,
+                "drive": name,
+                "peak_depth_deviation_m": a["peak_depth_deviation_m"],
+                "entry_tracking_error_nm": a["entry_tracking_error_nm"],
+                "entry_error_seen_nm": a["entry_error_seen_nm"],
+                "peak_unbalanced_force_n": a["peak_unbalanced_force_n"],
+            })
+            r = rows[-1]
+            print(f"h = {h:g} s, {name:7s} drive: peak depth deviation {1e6 * r['peak_depth_deviation_m']:8.1f} µm, "
+                  f"drive's own error at entry {r['entry_tracking_error_nm']:7.2f} N·m", flush=True)
+    (out / "convergence.json").write_text(json.dumps(rows, indent=2) + "\n")
+    print(f"wrote {out / 'convergence.json'}")
+    return rows
 
 
 def main() -> int:
@@ -381,6 +416,8 @@ def main() -> int:
     p.add_argument("--depth-loop", action="store_true",
                    help="feed deviation.depth back into CableCut's cut.depthDeviation (stable for --step <= 2.5e-4)")
     p.add_argument("--sweep", metavar="FMU.variable=V1,V2,...", help="one run per value; answers and a figure")
+    p.add_argument("--convergence", action="store_true",
+                   help="the cut's entry at steps of 1 ms down to 50 µs, default and ideal drive")
     p.add_argument("--no-plots", action="store_true")
     a = p.parse_args()
     a.overrides = [parse_assignment(s) for s in a.set]
@@ -389,6 +426,9 @@ def main() -> int:
     out.mkdir(parents=True, exist_ok=True)
     if a.sweep:
         sweep(fmu_dir, out, a.sweep, a)
+        return 0
+    if a.convergence:
+        convergence(fmu_dir, out)
         return 0
     r = simulate(fmu_dir, a.step, a.stop, a.overrides, depth_loop=a.depth_loop)
     write_csv(r, out / "test-bench.csv")

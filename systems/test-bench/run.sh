@@ -25,8 +25,12 @@ PY="$VENV/bin/python"
 
 "$PY" systems/test-bench/bench.py check
 "$PY" systems/test-bench/bench.py build
-"$PY" systems/test-bench/run.py
+OUT="${CARGO_TARGET_DIR:-$ROOT/target}/test-bench"
+"$PY" systems/test-bench/run.py                     # the paper at 1 ms: CSV, answers, figures
 if [ "$QUICK" -eq 0 ]; then
-    "$PY" systems/test-bench/run.py --sweep WinchDrive.drive.bandwidth=100,200,500,1000,2000,5000
-    "$PY" systems/test-bench/masters.py
+    BW=WinchDrive.drive.bandwidth=20,50,100,200,500,1000,2000
+    "$PY" systems/test-bench/run.py --sweep "$BW"     # the bandwidth sweep at 1 ms
+    "$PY" systems/test-bench/run.py --sweep "$BW" --step 1e-4 --stop 4 --out "$OUT/fine"
+    "$PY" systems/test-bench/run.py --convergence    # the cut's entry, 1 ms down to 50 µs
+    "$PY" systems/test-bench/masters.py              # libcosim, Ecos, FMPy SSP, container
 fi

@@ -17,12 +17,7 @@ import masters  # noqa: E402
 import run  # noqa: E402
 
 # An ideal drive: a current loop far faster than the communication step, no limits.
-IDEAL = [
-    (bench.DRIVE, "drive.bandwidth", 2e4),
-    (bench.DRIVE, "drive.controlPeriod", 1e-6),
-    (bench.DRIVE, "drive.currentLimit", 1e6),
-    (bench.DRIVE, "drive.busVoltage", 1e7),
-]
+IDEAL = run.IDEAL
 
 # Masters with the same algorithm (Jacobi from the initial outputs) agree to round-off;
 # what is left is libcosim's and Ecos' time arithmetic (integer nanoseconds; accumulated
