@@ -101,3 +101,15 @@ def test_fmpy_simulate_ssp(bench_dir, reference_run):
     res = masters.compare(reference_run, got)
     assert res["steps"] >= 10_000
     assert res["worst_after_settle"] <= RTOL_FMPY_SSP_AFTER_SETTLE, res
+
+
+def test_depth_loop_is_sound_only_at_short_steps(bench_dir):
+    """deviation.depth -> cut.depthDeviation (run.py --depth-loop): at 0.1 ms the loop is
+    stable and stiffens the cut (a smaller deviation at entry than with the loop open); at
+    1 ms its one-step delay makes it diverge, which is why the bench files leave it open."""
+    open_loop = run.answers(run.simulate(bench_dir, step=1e-4, stop=3.5))
+    closed = run.answers(run.simulate(bench_dir, step=1e-4, stop=3.5, depth_loop=True))
+    assert 0.5 * abs(open_loop["peak_depth_deviation_m"]) < abs(closed["peak_depth_deviation_m"])
+    assert abs(closed["peak_depth_deviation_m"]) < abs(open_loop["peak_depth_deviation_m"])
+    diverged = run.answers(run.simulate(bench_dir, step=1e-3, stop=4.0, depth_loop=True))
+    assert diverged["peak_depth_deviation_any_time_m"] > 1.0, diverged
