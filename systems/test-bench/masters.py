@@ -1,6 +1,7 @@
 """The test bench in every master, compared with run.py (FMPy, our own loop):
 
     libcosim    OspSystemStructure.xml      (libcosimpy, fixed-step algorithm)
+    libcosim-ssp TestBench.ssp              (libcosimpy CosimExecution.from_ssp_file)
     ecos        TestBench.ssp               (ecospy, fixed-step algorithm)
     fmpy-ssp    TestBench.ssp               (fmpy.ssp.simulation.simulate_ssp)
     container   TestBench.fmu               (fmucontainer's FMU, run by plain fmpy.simulate_fmu)
@@ -64,13 +65,17 @@ def _n_steps(stop: float) -> int:
     return int(round((stop - bench.START) / bench.STEP))
 
 
-def libcosim(d: Path, stop: float) -> dict[str, np.ndarray]:
+def libcosim(d: Path, stop: float, ssp: bool = False) -> dict[str, np.ndarray]:
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.WARNING)
-    ex = CosimExecution.from_osp_config_file(osp_path=str(d / "OspSystemStructure.xml"))
+    if ssp:
+        # from_ssp_file takes the step in integer nanoseconds
+        ex = CosimExecution.from_ssp_file(ssp_path=str(d / "TestBench.ssp"), step_size=round(bench.STEP * 1e9))
+    else:
+        ex = CosimExecution.from_osp_config_file(osp_path=str(d / "OspSystemStructure.xml"))
     obs = CosimObserver.create_last_value()
     ex.add_observer(observer=obs)
     idx = {}
@@ -156,7 +161,13 @@ def container(d: Path, stop: float) -> dict[str, np.ndarray]:
     return out
 
 
-MASTERS = {"libcosim": libcosim, "ecos": ecos, "fmpy-ssp": fmpy_ssp, "container": container}
+MASTERS = {
+    "libcosim": libcosim,
+    "libcosim-ssp": lambda d, stop: libcosim(d, stop, ssp=True),
+    "ecos": ecos,
+    "fmpy-ssp": fmpy_ssp,
+    "container": container,
+}
 SKIP = {"ecos": FEEDTHROUGH}
 
 

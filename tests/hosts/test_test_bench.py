@@ -1,7 +1,7 @@
 """The test bench of systems/test-bench (CableCut + WinchDrive + PlatformVibration) in every
 master: run.py (FMPy, our loop), libcosim (OspSystemStructure.xml), Ecos and FMPy's
 simulate_ssp (TestBench.ssp), and the FMU container (TestBench.fmu under plain FMPy). Each
-runs the paper's 10 s at 1 ms to the end; they agree as docs/test-bench.md says; an ideal
+runs the paper's 10 s at 1 ms to the end; they agree as docs/test-bench.md says (libcosim also from the SSP); an ideal
 drive leaves almost nothing for the platform to vibrate from."""
 
 import sys
@@ -88,7 +88,7 @@ def test_ideal_drive_leaves_nothing_to_vibrate(bench_dir):
     assert d_ideal < 0.75 * d_default, runs
 
 
-@pytest.mark.parametrize("master", ["libcosim", "ecos", "container"])
+@pytest.mark.parametrize("master", ["libcosim", "libcosim-ssp", "ecos", "container"])
 def test_masters_agree(bench_dir, reference_run, master):
     got = masters.MASTERS[master](bench_dir, bench.STOP)
     res = masters.compare(reference_run, got, masters.SKIP.get(master, set()))
