@@ -182,24 +182,8 @@ impl Drop for Fmu {
     }
 }
 
-/// Asserts two runs are equal bit for bit, naming the first differing sample and output.
-pub fn assert_same_run(a: &[Vec<u64>], b: &[Vec<u64>], names: &dyn Fn(usize) -> String) {
-    assert_eq!(a.len(), b.len(), "runs of different lengths");
-    for (k, (x, y)) in a.iter().zip(b).enumerate() {
-        if x != y {
-            let i = x.iter().zip(y).position(|(p, q)| p != q).unwrap_or(0);
-            panic!(
-                "sample {k} differs first at output {} ({}): {:e} vs {:e} (bits {:#x} vs {:#x})",
-                i,
-                names(i),
-                f64::from_bits(x[i]),
-                f64::from_bits(y[i]),
-                x[i],
-                y[i]
-            );
-        }
-    }
-}
+/// Asserts two runs are equal bit for bit (the conformance suite's check).
+pub use fmi2_host::conformance::assert_same_run;
 
 /// FNV-1a 64, the checksum of the serialized state format (src/fmi2/snapshot.rs).
 pub fn fnv1a(bytes: &[u8]) -> u64 {
