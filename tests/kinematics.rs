@@ -100,6 +100,43 @@ fn jacobian_matches_finite_differences_random_6_and_8_wire_machines() {
     }
 }
 
+/// `Wires::lengths_and_rates` (the FMU's kinematics-only commit) gives the lengths and
+/// l̇ = −J ẋ of `Wires::at` + `length_rates` bit for bit, zero twist components included.
+fn check_lengths_and_rates<const N: usize>(m: &Machine<N>, x: &Pose, v: &Twist) {
+    let w = Wires::at(m, x).expect("non-degenerate pose");
+    let rot = nalgebra::Rotation2::new(x.z);
+    let (l, r) = Wires::lengths_and_rates(m, &m.body_attachments(), &rot, x, v).expect("non-degenerate pose");
+    let bits = |a: &[f64]| a.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(l.as_slice()), bits(w.lengths.as_slice()), "lengths at {x:?}");
+    assert_eq!(bits(r.as_slice()), bits(w.length_rates(v).as_slice()), "rates at {x:?}, {v:?}");
+}
+
+#[test]
+fn lengths_and_rates_equal_wires_bit_for_bit() {
+    let mut rng = Rng::new(4);
+    let paper = Machine::paper();
+    let twist = |rng: &mut Rng| {
+        let mut v = Twist::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-2.0, 2.0));
+        // zeros and negative zeros, where a sum's sign of zero could differ
+        for k in 0..3 {
+            match rng.range(0.0, 6.0) as u32 {
+                0 => v[k] = 0.0,
+                1 => v[k] = -0.0,
+                _ => {}
+            }
+        }
+        v
+    };
+    for _ in 0..2000 {
+        let v = twist(&mut rng);
+        check_lengths_and_rates(&paper, &random_paper_pose(&mut rng), &v);
+        let m6 = random_machine::<6>(&mut rng);
+        let (x, v) = (random_pose(&mut rng, &m6), twist(&mut rng));
+        check_lengths_and_rates(&m6, &x, &v);
+    }
+    check_lengths_and_rates(&paper, &Pose::zeros(), &Twist::zeros());
+}
+
 /// l̈ from `length_accelerations` vs central differences of l̇ = −J(x(t)) ẋ(t) along a
 /// smooth motion x(t) = x0 + A sin(ω t + ψ) (componentwise).
 fn check_length_accelerations<const N: usize>(m: &Machine<N>, rng: &mut Rng) {

@@ -37,13 +37,7 @@ impl<const N: usize> Wires<N> {
         let mut lengths = PerWire::<N>::zeros();
         let mut jacobian = Jacobian::<N>::zeros();
         for i in 0..N {
-            let b = rot * body[i];
-            let l = machine.anchors[i] - p - b;
-            let len = l.norm();
-            if !(len > MIN_WIRE_LENGTH) {
-                return None;
-            }
-            let u = l / len;
+            let (l, b, len, u) = wire(machine, body, rot, &p, i)?;
             vectors[i] = l;
             attachments[i] = b;
             lengths[i] = len;
@@ -53,6 +47,29 @@ impl<const N: usize> Wires<N> {
             jacobian[(i, 2)] = cross(&b, &u);
         }
         Some(Self { vectors, attachments, lengths, jacobian })
+    }
+
+    /// Wire lengths l_i and length rates l̇ = −J ẋ (eq. 1) at `pose` moving with `twist`,
+    /// without the rest of [`Wires`]: all that a history commit needs. The same operations
+    /// as [`Wires::with_attachments`] then [`Wires::length_rates`] (J ẋ summed column by
+    /// column, as nalgebra's product sums it), so the same values bit for bit (tested).
+    #[inline]
+    pub fn lengths_and_rates(
+        machine: &Machine<N>,
+        body: &[Vec2; N],
+        rot: &Rotation2<f64>,
+        pose: &Pose,
+        twist: &Twist,
+    ) -> Option<(PerWire<N>, PerWire<N>)> {
+        let p = Vec2::new(pose.x, pose.y);
+        let mut lengths = PerWire::<N>::zeros();
+        let mut rates = PerWire::<N>::zeros();
+        for i in 0..N {
+            let (_, b, len, u) = wire(machine, body, rot, &p, i)?;
+            lengths[i] = len;
+            rates[i] = -(u.x * twist.x + u.y * twist.y + cross(&b, &u) * twist.z);
+        }
+        Some((lengths, rates))
     }
 
     /// Wire angles α_i, l_i = l_i [cos α_i, sin α_i]ᵀ (rad), in (−π, π].
@@ -82,4 +99,23 @@ impl<const N: usize> Wires<N> {
         }
         out
     }
+}
+
+/// Wire `i` at the platform position `p` with rotation `rot`: l_i = a_i − (p + R(φ) r_Bi/P),
+/// R(φ) r_Bi/P, |l_i| and the unit vector l_i / |l_i|; `None` if |l_i| ≤ [`MIN_WIRE_LENGTH`].
+#[inline(always)]
+fn wire<const N: usize>(
+    machine: &Machine<N>,
+    body: &[Vec2; N],
+    rot: &Rotation2<f64>,
+    p: &Vec2,
+    i: usize,
+) -> Option<(Vec2, Vec2, f64, Vec2)> {
+    let b = rot * body[i];
+    let l = machine.anchors[i] - p - b;
+    let len = l.norm();
+    if !(len > MIN_WIRE_LENGTH) {
+        return None;
+    }
+    Some((l, b, len, l / len))
 }

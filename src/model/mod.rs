@@ -345,16 +345,21 @@ impl<const N: usize> Simulation<N> {
 
     /// Commits the sample at `t` for `tip` without resolving its tensions: the history needs
     /// only kinematics (β̇ for eq. 5, lengths, the tip for derivative estimates). The peak
-    /// keeps the samples that were evaluated in full.
+    /// keeps the samples that were evaluated in full. The wires' lengths and rates come
+    /// without the Jacobian's other uses ([`Wires::lengths_and_rates`]): the same values as
+    /// [`Simulation::evaluate`]'s, for less work.
     pub fn commit_kinematics(&mut self, t: f64, tip: &ToolPath) -> Result<(), ModelError> {
-        let (_, motion, wires) = self.kinematics(t, tip)?;
-        let speeds = dynamics::spool_speeds(&self.params.machine, &wires.length_rates(&motion.twist));
-        if !(finite(speeds.as_slice()) && finite(wires.lengths.as_slice())) {
+        let (rot, _, motion, body) = self.frame(t, tip)?;
+        let m = &self.params.machine;
+        let (lengths, rates) = Wires::lengths_and_rates(m, &body, &rot, &motion.pose, &motion.twist)
+            .ok_or_else(|| self.zero_length(t, &body, &rot, &motion))?;
+        let speeds = dynamics::spool_speeds(m, &rates);
+        if !(finite(speeds.as_slice()) && finite(lengths.as_slice())) {
             return Err(ModelError::NonFiniteResult { t, what: "a wire length or spool speed" });
         }
         let h = &mut self.history;
         if h.count == 0 {
-            h.initial_lengths = wires.lengths;
+            h.initial_lengths = lengths;
         }
         h.count = h.count.saturating_add(1);
         h.last_time = t;
@@ -364,11 +369,26 @@ impl<const N: usize> Simulation<N> {
     }
 
     /// The sample's time check and kinematics: r_C2/P in the base frame, the platform motion
-    /// (eqs. 9–12) and the wires (eq. 1). One rotation R(φ) serves the tool, the wires and,
-    /// through r_C2/P, the contact (eq. 25); the cached platform-frame vectors are used while
-    /// the parameters they came from are unchanged.
+    /// (eqs. 9–12) and the wires (eq. 1).
     #[inline(always)]
     fn kinematics(&self, t: f64, tip: &ToolPath) -> Result<(Vec2, PlatformMotion, Wires<N>), ModelError> {
+        let (rot, rc, motion, body) = self.frame(t, tip)?;
+        let wires = Wires::with_attachments(&self.params.machine, &body, &rot, &motion.pose)
+            .ok_or_else(|| self.zero_length(t, &body, &rot, &motion))?;
+        Ok((rc, motion, wires))
+    }
+
+    /// The time check, R(φ), r_C2/P in the base frame, the platform motion (eqs. 9–12) and
+    /// the attachments in the platform frame. One rotation R(φ) serves the tool, the wires
+    /// and, through r_C2/P, the contact (eq. 25); the cached platform-frame vectors are used
+    /// while the parameters they came from are unchanged.
+    #[inline(always)]
+    #[allow(clippy::type_complexity)]
+    fn frame(
+        &self,
+        t: f64,
+        tip: &ToolPath,
+    ) -> Result<(nalgebra::Rotation2<f64>, Vec2, PlatformMotion, [Vec2; N]), ModelError> {
         let h = &self.history;
         if h.count > 0 && !(t > h.last_time) {
             return Err(ModelError::TimeNotIncreasing { t, last: h.last_time });
@@ -380,9 +400,7 @@ impl<const N: usize> Simulation<N> {
         let motion = trajectory::platform_motion_from(&rc, tip);
         let m = &p.machine;
         let body = if (m.attach_radius, m.attach_angle) == self.body_of { self.body } else { m.body_attachments() };
-        let wires = Wires::with_attachments(m, &body, &rot, &motion.pose)
-            .ok_or_else(|| self.zero_length(t, &body, &rot, &motion))?;
-        Ok((rc, motion, wires))
+        Ok((rot, rc, motion, body))
     }
 
     /// The error for a pose where some wire has zero length, naming the first such wire.

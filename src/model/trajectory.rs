@@ -95,6 +95,7 @@ pub fn platform_motion(tool: &Tool, tip: &ToolPath) -> PlatformMotion {
 
 /// Eqs. (9), (11), (12) with r_C2/P = r [cos θ_PC2, sin θ_PC2]ᵀ given as the base-frame
 /// vector `rc` = R(φ) r_C2/P(0), so the step needs no trigonometry of its own.
+#[inline]
 pub fn platform_motion_from(rc: &Vec2, tip: &ToolPath) -> PlatformMotion {
     let (w, al) = (tip.omega, tip.alpha);
     // r sin θ = rc.y, r cos θ = rc.x
