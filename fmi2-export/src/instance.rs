@@ -166,11 +166,12 @@ impl<M: Model> Instance<M> {
         read: impl Fn(&M, &Variable<M::Key>) -> Option<T>,
     ) -> Result<(), Failure> {
         let table = M::variables();
+        let index = table.index();
         let Self { fsm, log, model, .. } = self;
         let cx = Context { state: fsm.state, time: fsm.time, log };
         let mut fresh = false;
         for (slot, &vr) in out.iter_mut().zip(vrs) {
-            let (check, var) = table.of_type(vr, ty).ok_or_else(|| type_error(table, vr, ty))?;
+            let (check, var) = index.of_type(vr, ty).ok_or_else(|| type_error(table, vr, ty))?;
             if check.causality == Causality::Output && !fresh {
                 model.update_outputs(&cx).map_err(Failure::not_discard)?;
                 fresh = true;
@@ -204,13 +205,14 @@ impl<M: Model> Instance<M> {
     #[inline]
     pub fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
         let table = M::variables();
+        let index = table.index();
         let Self { fsm, log, model, .. } = self;
         let cx = Context { state: fsm.state, time: fsm.time, log };
         for (&vr, &v) in vrs.iter().zip(values) {
-            let (check, var) = table.of_type(vr, Type::Real).ok_or_else(|| type_error(table, vr, Type::Real))?;
+            let (check, var) = index.of_type(vr, Type::Real).ok_or_else(|| type_error(table, vr, Type::Real))?;
             if check.causality == Causality::Input {
                 // Inputs may be set wherever Set is allowed at all: the path of every step.
-                if !(v.is_finite() && v >= check.lo && v <= check.hi) {
+                if !check.admits(v) {
                     return Err(refused(var, v));
                 }
             } else {

@@ -147,9 +147,18 @@ impl<K> Variable<K> {
 pub struct Check {
     pub ty: Type,
     pub causality: Causality,
-    /// The bounds an input's value must lie within: `min`/`max`, or ∓∞.
+    /// The bounds an input's value must lie within: `min`/`max`, or ∓`f64::MAX` where a
+    /// bound is absent, so that `lo <= v && v <= hi` alone also refuses NaN and ±∞.
     pub lo: f64,
     pub hi: f64,
+}
+
+impl Check {
+    /// Is the input value `v` finite and within the row's bounds?
+    #[inline]
+    pub fn admits(&self, v: f64) -> bool {
+        self.lo <= v && v <= self.hi
+    }
 }
 
 /// A model's table with its per-value index: what [`crate::Model::variables`] returns.
@@ -165,8 +174,8 @@ impl<K> Variables<K> {
             .map(|v| Check {
                 ty: v.ty,
                 causality: v.causality,
-                lo: v.min.unwrap_or(f64::NEG_INFINITY),
-                hi: v.max.unwrap_or(f64::INFINITY),
+                lo: v.min.unwrap_or(f64::NEG_INFINITY).max(-f64::MAX),
+                hi: v.max.unwrap_or(f64::INFINITY).min(f64::MAX),
             })
             .collect();
         Self { rows, checks }
@@ -175,10 +184,33 @@ impl<K> Variables<K> {
     /// The check and the row of value reference `vr`, if it has type `ty`.
     #[inline]
     pub fn of_type(&self, vr: u32, ty: Type) -> Option<(&Check, &Variable<K>)> {
+        self.index().of_type(vr, ty)
+    }
+
+    /// The per-value index as two slices, for a loop over a call's values to take once
+    /// (read through the shared table each time, they would be reloaded for every value:
+    /// the compiler cannot tell that the model's stores leave the table alone).
+    #[inline]
+    pub fn index(&self) -> Index<'_, K> {
+        Index { checks: &self.checks, rows: &self.rows[..self.checks.len()] }
+    }
+}
+
+/// [`Variables::index`]: the checks and the rows, of the same length.
+#[derive(Clone, Copy)]
+pub struct Index<'a, K> {
+    checks: &'a [Check],
+    rows: &'a [Variable<K>],
+}
+
+impl<'a, K> Index<'a, K> {
+    /// The check and the row of value reference `vr`, if it has type `ty`.
+    #[inline]
+    pub fn of_type(self, vr: u32, ty: Type) -> Option<(&'a Check, &'a Variable<K>)> {
         let i = vr as usize;
         // One bounds check serves both: `rows` and `checks` have the same length.
-        let (checks, rows) = (&self.checks[..], &self.rows[..self.checks.len()]);
-        checks.get(i).filter(|c| c.ty == ty).map(|c| (c, &rows[i]))
+        let rows = &self.rows[..self.checks.len()];
+        self.checks.get(i).filter(|c| c.ty == ty).map(|c| (c, &rows[i]))
     }
 }
 

@@ -167,9 +167,10 @@ pub struct CableCut {
     shared: &'static Shared,
     /// Double buffer: `steps[front]` is current when `has_outputs`; a step is computed into
     /// the other one and becomes current by flipping `front`, so no step is ever copied.
+    /// (A bool, so that indexing needs no bounds check.)
     /// Valid unless `dirty`.
     steps: Box<[Step<WIRES>; 2]>,
-    front: usize,
+    front: bool,
     has_outputs: bool,
     dirty: bool,
     /// [`CableCut::analysis`] of `steps[front]`, once computed.
@@ -218,7 +219,7 @@ impl Model for CableCut {
             energy_warned: false,
             shared: &SHARED,
             steps: Box::new([Step::default(), Step::default()]),
-            front: 0,
+            front: false,
             has_outputs: false,
             dirty: true,
             analysis: Cell::new(None),
@@ -445,7 +446,7 @@ impl Model for CableCut {
             }
             // The stale outputs at `t` were observable (read after the last step): keep their peak.
             if self.has_outputs {
-                self.sim.history.peak = self.steps[self.front].peak;
+                self.sim.history.peak = self.output().peak;
             }
             if let Err(e) = self.sim.commit_kinematics(t, &tip0) {
                 self.sim.history = saved;
@@ -455,7 +456,7 @@ impl Model for CableCut {
             tip0
         } else {
             status = status.max(self.refresh(cx)?);
-            let step0 = &self.steps[self.front];
+            let step0 = &self.steps[usize::from(self.front)];
             self.sim.commit(step0);
             step0.tip
         };
@@ -464,7 +465,7 @@ impl Model for CableCut {
             _ => tip0.extrapolate(h),
         };
         self.feed();
-        let (inputs, back) = (&self.inputs, 1 - self.front);
+        let (inputs, back) = (&self.inputs, usize::from(!self.front));
         let result =
             self.sim.evaluate_into(t1, &tip, inputs.specific_energy(), &inputs.external(), &mut self.steps[back]);
         if let Err(e) = result {
@@ -476,7 +477,7 @@ impl Model for CableCut {
             return Err(Failure::discard(infeasible_text(&self.steps[back])));
         }
         self.extrapolated = (self.fmu.path_source != PathSource::Planned).then_some(tip);
-        self.front = back;
+        self.front = !self.front;
         self.analysis.set(None);
         self.has_outputs = true;
         self.dirty = false;
@@ -591,11 +592,11 @@ impl CableCut {
         }
         let tip = self.tip_now(cx.time);
         self.feed();
-        let (inputs, back) = (&self.inputs, 1 - self.front);
+        let (inputs, back) = (&self.inputs, usize::from(!self.front));
         self.sim
             .evaluate_into(cx.time, &tip, inputs.specific_energy(), &inputs.external(), &mut self.steps[back])
             .map_err(|e| model_failure(&e))?;
-        self.front = back;
+        self.front = !self.front;
         self.analysis.set(None);
         self.has_outputs = true;
         self.dirty = false;
@@ -650,7 +651,7 @@ impl CableCut {
 
     /// Logs the cut starting or ending and feasibility being lost or regained.
     fn report_changes(&mut self, cx: &Context) -> fmi2Status {
-        let step = &self.steps[self.front];
+        let step = &self.steps[usize::from(self.front)];
         let mut status = fmi2Status::fmi2OK;
         if step.contact.active != self.was_cutting {
             self.was_cutting = step.contact.active;
@@ -678,7 +679,7 @@ impl CableCut {
     /// The outputs as of the last [`Model::update_outputs`].
     #[inline]
     fn output(&self) -> &Step<WIRES> {
-        &self.steps[self.front]
+        &self.steps[usize::from(self.front)]
     }
 
     /// Stiffness, natural modes and tool deflection at the current outputs, computed when
