@@ -242,7 +242,11 @@ impl<const N: usize> Simulation<N> {
     ) -> Result<(), ModelError> {
         let p = &self.params;
         let h = &self.history;
-        let (rc, motion, wires) = self.kinematics(t, tip)?;
+        let (rot, rc, motion) = self.frame(t, tip)?;
+        let mut fresh = None;
+        let body = self.body_attachments(&mut fresh);
+        let wires = Wires::with_attachments(&p.machine, body, &rot, &motion.pose)
+            .ok_or_else(|| self.zero_length(t, body, &rot, &motion))?;
         let length_rates = wires.length_rates(&motion.twist);
         let contact = p.contact.contact_at(tip, &rc, specific_energy, self.feedback.depth_deviation);
         let required = dynamics::required_wrench(&p.machine, &motion.accel, &(contact.wrench() + external));
@@ -349,10 +353,12 @@ impl<const N: usize> Simulation<N> {
     /// without the Jacobian's other uses ([`Wires::lengths_and_rates`]): the same values as
     /// [`Simulation::evaluate`]'s, for less work.
     pub fn commit_kinematics(&mut self, t: f64, tip: &ToolPath) -> Result<(), ModelError> {
-        let (rot, _, motion, body) = self.frame(t, tip)?;
+        let (rot, _, motion) = self.frame(t, tip)?;
+        let mut fresh = None;
+        let body = self.body_attachments(&mut fresh);
         let m = &self.params.machine;
-        let (lengths, rates) = Wires::lengths_and_rates(m, &body, &rot, &motion.pose, &motion.twist)
-            .ok_or_else(|| self.zero_length(t, &body, &rot, &motion))?;
+        let (lengths, rates) = Wires::lengths_and_rates(m, body, &rot, &motion.pose, &motion.twist)
+            .ok_or_else(|| self.zero_length(t, body, &rot, &motion))?;
         let speeds = dynamics::spool_speeds(m, &rates);
         if !(finite(speeds.as_slice()) && finite(lengths.as_slice())) {
             return Err(ModelError::NonFiniteResult { t, what: "a wire length or spool speed" });
@@ -368,27 +374,11 @@ impl<const N: usize> Simulation<N> {
         Ok(())
     }
 
-    /// The sample's time check and kinematics: r_C2/P in the base frame, the platform motion
-    /// (eqs. 9–12) and the wires (eq. 1).
+    /// The sample's time check, R(φ), r_C2/P in the base frame and the platform motion
+    /// (eqs. 9–12). One rotation R(φ) serves the tool, the wires (eq. 1) and, through r_C2/P,
+    /// the contact (eq. 25).
     #[inline(always)]
-    fn kinematics(&self, t: f64, tip: &ToolPath) -> Result<(Vec2, PlatformMotion, Wires<N>), ModelError> {
-        let (rot, rc, motion, body) = self.frame(t, tip)?;
-        let wires = Wires::with_attachments(&self.params.machine, &body, &rot, &motion.pose)
-            .ok_or_else(|| self.zero_length(t, &body, &rot, &motion))?;
-        Ok((rc, motion, wires))
-    }
-
-    /// The time check, R(φ), r_C2/P in the base frame, the platform motion (eqs. 9–12) and
-    /// the attachments in the platform frame. One rotation R(φ) serves the tool, the wires
-    /// and, through r_C2/P, the contact (eq. 25); the cached platform-frame vectors are used
-    /// while the parameters they came from are unchanged.
-    #[inline(always)]
-    #[allow(clippy::type_complexity)]
-    fn frame(
-        &self,
-        t: f64,
-        tip: &ToolPath,
-    ) -> Result<(nalgebra::Rotation2<f64>, Vec2, PlatformMotion, [Vec2; N]), ModelError> {
+    fn frame(&self, t: f64, tip: &ToolPath) -> Result<(nalgebra::Rotation2<f64>, Vec2, PlatformMotion), ModelError> {
         let h = &self.history;
         if h.count > 0 && !(t > h.last_time) {
             return Err(ModelError::TimeNotIncreasing { t, last: h.last_time });
@@ -397,10 +387,20 @@ impl<const N: usize> Simulation<N> {
         let rot = nalgebra::Rotation2::new(tip.phi);
         let offset = if p.tool == self.tip_of { self.tip_offset } else { p.tool.tip_offset() };
         let rc = rot * offset;
-        let motion = trajectory::platform_motion_from(&rc, tip);
-        let m = &p.machine;
-        let body = if (m.attach_radius, m.attach_angle) == self.body_of { self.body } else { m.body_attachments() };
-        Ok((rot, rc, motion, body))
+        Ok((rot, rc, trajectory::platform_motion_from(&rc, tip)))
+    }
+
+    /// The attachments r_Bi/P in the platform frame: the cached ones while the parameters
+    /// they came from are unchanged (by reference: they are not copied), else computed
+    /// into `fresh`.
+    #[inline(always)]
+    fn body_attachments<'a>(&'a self, fresh: &'a mut Option<[Vec2; N]>) -> &'a [Vec2; N] {
+        let m = &self.params.machine;
+        if (m.attach_radius, m.attach_angle) == self.body_of {
+            &self.body
+        } else {
+            fresh.insert(m.body_attachments())
+        }
     }
 
     /// The error for a pose where some wire has zero length, naming the first such wire.
