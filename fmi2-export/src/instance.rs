@@ -192,6 +192,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2GetBoolean: exactly fmi2True or fmi2False.
+    #[inline]
     pub fn get_booleans(&mut self, vrs: &[u32], out: &mut [fmi2Boolean]) -> Result<(), Failure> {
         self.get(Type::Boolean, vrs, out, |m, v| m.get_boolean(v).map(|b| if b { fmi2True } else { fmi2False }))
     }

@@ -455,7 +455,10 @@ impl Model for CableCut {
             status = self.energy_check(cx);
             tip0
         } else {
-            status = status.max(self.refresh(cx)?);
+            // Here the outputs at `t` are current unless the parameters changed.
+            if !self.params_current {
+                status = status.max(self.refresh(cx)?);
+            }
             let step0 = &self.steps[usize::from(self.front)];
             self.sim.commit(step0);
             step0.tip
@@ -476,7 +479,7 @@ impl Model for CableCut {
             self.sim.history = saved;
             return Err(Failure::discard(infeasible_text(&self.steps[back])));
         }
-        self.extrapolated = (self.fmu.path_source != PathSource::Planned).then_some(tip);
+        self.extrapolated = if self.fmu.path_source == PathSource::Planned { None } else { Some(tip) };
         self.front = !self.front;
         self.analysis.set(None);
         self.has_outputs = true;
