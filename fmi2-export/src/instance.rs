@@ -110,6 +110,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2DoStep from `tc` over `h`: inputs held, outputs at tc + h.
+    #[inline]
     pub fn do_step(&mut self, tc: f64, h: f64) -> Outcome {
         if !(h.is_finite() && h > 0.0) {
             return Err(Failure::error(format!("communicationStepSize {h} must be a positive finite number")));

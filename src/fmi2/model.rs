@@ -630,6 +630,7 @@ impl CableCut {
     }
 
     /// Warns once when the specific energy leaves the chosen material's Table 1 range.
+    #[inline]
     fn energy_check(&mut self, cx: &Context) -> fmi2Status {
         let Some(m) = (self.fmu.material >= 1).then(|| MATERIALS.get(self.fmu.material as usize - 1)).flatten() else {
             return fmi2Status::fmi2OK;
