@@ -83,12 +83,13 @@ fn export<M: Model>(c: fmi2Component, guard: &Guard, f: impl FnOnce(&mut Instanc
 ///
 /// # Safety
 /// Non-NULL `p` must point to `n` valid `T`.
+#[inline(always)]
 unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
     if n == 0 {
         return Ok(&[]);
     }
     if p.is_null() {
-        return Err(Failure::error(format!("{what} is NULL with {n} elements")));
+        return Err(null_array(what, n));
     }
     // SAFETY: non-NULL, and the caller promises n elements (the FMI contract).
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -96,15 +97,23 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fai
 
 /// # Safety
 /// Non-NULL `p` must point to `n` writable `T`.
+#[inline(always)]
 unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
     if n == 0 {
         return Ok(&mut []);
     }
     if p.is_null() {
-        return Err(Failure::error(format!("{what} is NULL with {n} elements")));
+        return Err(null_array(what, n));
     }
     // SAFETY: non-NULL, and the caller promises n writable elements (the FMI contract).
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// A NULL array with `n` > 0 elements (out of line: the happy path sets nothing up for it).
+#[cold]
+#[inline(never)]
+fn null_array(what: &str, n: usize) -> Failure {
+    Failure::error(format!("{what} is NULL with {n} elements"))
 }
 
 /// A C string argument, `None` for NULL.
