@@ -396,11 +396,7 @@ impl<const N: usize> Simulation<N> {
     #[inline(always)]
     fn body_attachments<'a>(&'a self, fresh: &'a mut Option<[Vec2; N]>) -> &'a [Vec2; N] {
         let m = &self.params.machine;
-        if (m.attach_radius, m.attach_angle) == self.body_of {
-            &self.body
-        } else {
-            fresh.insert(m.body_attachments())
-        }
+        if (m.attach_radius, m.attach_angle) == self.body_of { &self.body } else { fresh.insert(m.body_attachments()) }
     }
 
     /// The error for a pose where some wire has zero length, naming the first such wire.
