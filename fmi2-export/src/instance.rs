@@ -110,6 +110,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2DoStep from `tc` over `h`: inputs held, outputs at tc + h.
+    #[inline]
     pub fn do_step(&mut self, tc: f64, h: f64) -> Outcome {
         if !(h.is_finite() && h > 0.0) {
             return Err(Failure::error(format!("communicationStepSize {h} must be a positive finite number")));
@@ -166,11 +167,12 @@ impl<M: Model> Instance<M> {
         read: impl Fn(&M, &Variable<M::Key>) -> Option<T>,
     ) -> Result<(), Failure> {
         let table = M::variables();
+        let index = table.index();
         let Self { fsm, log, model, .. } = self;
         let cx = Context { state: fsm.state, time: fsm.time, log };
         let mut fresh = false;
         for (slot, &vr) in out.iter_mut().zip(vrs) {
-            let (check, var) = table.of_type(vr, ty).ok_or_else(|| type_error(table, vr, ty))?;
+            let (check, var) = index.of_type(vr, ty).ok_or_else(|| type_error(table, vr, ty))?;
             if check.causality == Causality::Output && !fresh {
                 model.update_outputs(&cx).map_err(Failure::not_discard)?;
                 fresh = true;
@@ -191,6 +193,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2GetBoolean: exactly fmi2True or fmi2False.
+    #[inline]
     pub fn get_booleans(&mut self, vrs: &[u32], out: &mut [fmi2Boolean]) -> Result<(), Failure> {
         self.get(Type::Boolean, vrs, out, |m, v| m.get_boolean(v).map(|b| if b { fmi2True } else { fmi2False }))
     }
@@ -204,13 +207,14 @@ impl<M: Model> Instance<M> {
     #[inline]
     pub fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), Failure> {
         let table = M::variables();
+        let index = table.index();
         let Self { fsm, log, model, .. } = self;
         let cx = Context { state: fsm.state, time: fsm.time, log };
         for (&vr, &v) in vrs.iter().zip(values) {
-            let (check, var) = table.of_type(vr, Type::Real).ok_or_else(|| type_error(table, vr, Type::Real))?;
+            let (check, var) = index.of_type(vr, Type::Real).ok_or_else(|| type_error(table, vr, Type::Real))?;
             if check.causality == Causality::Input {
                 // Inputs may be set wherever Set is allowed at all: the path of every step.
-                if !(v.is_finite() && v >= check.lo && v <= check.hi) {
+                if !check.admits(v) {
                     return Err(refused(var, v));
                 }
             } else {
