@@ -2,6 +2,7 @@
 //! time: [`Simulation::evaluate`] computes everything at time t from the tool path there,
 //! and [`Simulation::commit`] makes that sample the history the next one differences against.
 
+pub mod capacity;
 pub mod cutting;
 pub mod dynamics;
 pub mod error;
@@ -13,6 +14,7 @@ pub mod stiffness;
 pub mod tensions;
 pub mod trajectory;
 pub mod wire_rope;
+pub mod workspace;
 pub mod wrench;
 
 pub use error::ModelError;

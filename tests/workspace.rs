@@ -1,0 +1,284 @@
+//! Wrench capacity and the workspace map (src/model/capacity.rs, src/model/workspace.rs)
+//! against independent derivations: Clarabel as an LP over (τ, s), bisection on the feasible
+//! solve, eq. (25) as the simulation computes it, and the paper's run.
+
+mod common;
+
+use cablecut::model::capacity::capacity;
+use cablecut::model::math::{Jacobian, Vec2, Wrench};
+use cablecut::model::tensions::{TensionLimits, solve};
+use cablecut::model::workspace::{StaticCut, contact_direction, grid};
+use cablecut::model::{Scenario, Simulation};
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::*;
+use common::{PAPER_ENERGY, Rng, cases, random_machine, random_pose, random_wrench};
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Lp {
+    /// The optimal s.
+    Optimal(f64),
+    /// No s ≥ 0 is feasible.
+    Infeasible,
+    /// s is unbounded.
+    Unbounded,
+    Unknown(SolverStatus),
+}
+
+/// Clarabel LP: max `sign`·s s.t. Jᵀτ = w0 + s w1, τ_min ≤ τ ≤ τ_max, s ≥ 0 (τ in units of τ_max).
+fn clarabel_capacity<const N: usize>(j: &Jacobian<N>, w0: &Wrench, w1: &Wrench, lim: &TensionLimits, sign: f64) -> Lp {
+    let t = lim.max;
+    let n1 = N + 1;
+    let mut rows: Vec<Vec<f64>> =
+        (0..3).map(|r| (0..n1).map(|c| if c < N { j[(c, r)] } else { -w1[r] / t }).collect()).collect();
+    let mut b: Vec<f64> = (0..3).map(|r| w0[r] / t).collect();
+    for i in 0..N {
+        rows.push((0..n1).map(|c| if c == i { 1.0 } else { 0.0 }).collect());
+        b.push(1.0);
+        rows.push((0..n1).map(|c| if c == i { -1.0 } else { 0.0 }).collect());
+        b.push(-lim.min / t);
+    }
+    rows.push((0..n1).map(|c| if c == N { -1.0 } else { 0.0 }).collect());
+    b.push(0.0);
+    let a = CscMatrix::from(&rows);
+    let p = CscMatrix::zeros((n1, n1));
+    let mut q = vec![0.0; n1];
+    q[N] = -sign;
+    let cones = [ZeroConeT(3), NonnegativeConeT(2 * N + 1)];
+    let settings = DefaultSettings {
+        verbose: false,
+        tol_gap_abs: 1e-11,
+        tol_gap_rel: 1e-11,
+        tol_feas: 1e-11,
+        max_iter: 400,
+        ..DefaultSettings::default()
+    };
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).unwrap();
+    solver.solve();
+    match solver.solution.status {
+        SolverStatus::Solved | SolverStatus::AlmostSolved => Lp::Optimal(solver.solution.x[N]),
+        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => Lp::Infeasible,
+        SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => Lp::Unbounded,
+        st => Lp::Unknown(st),
+    }
+}
+
+fn feasible<const N: usize>(j: &Jacobian<N>, w: &Wrench, lim: &TensionLimits) -> bool {
+    solve(j, w, lim).unwrap().feasible
+}
+
+/// A random capacity problem: a random machine and pose, a weight-like w0, a cut-like w1, and
+/// bounds wide enough that a good share of the poses are feasible at rest.
+fn problem<const N: usize>(rng: &mut Rng) -> (Jacobian<N>, Wrench, Wrench, TensionLimits) {
+    loop {
+        let m = random_machine::<N>(rng);
+        let pose = random_pose(rng, &m);
+        let Some(w) = cablecut::model::kinematics::Wires::at(&m, &pose) else { continue };
+        let w0 = Wrench::new(rng.range(-20.0, 20.0), m.mass * 9.81 + rng.range(0.0, 50.0), rng.range(-2.0, 2.0));
+        let w1 = random_wrench(rng, 50.0, 5000.0);
+        let min = rng.range(0.0, 50.0);
+        let lim = TensionLimits { min, max: min + rng.log_range(200.0, 7e4) };
+        return (w.jacobian, w0, w1, lim);
+    }
+}
+
+#[derive(Default, Debug)]
+struct Tally {
+    cases: usize,
+    /// No s ≥ 0 feasible.
+    none: usize,
+    /// Feasible at rest.
+    rest: usize,
+    /// Feasible only from some s_lo > 0 on.
+    lifted: usize,
+    max_rel_diff: f64,
+    clarabel_unknown: usize,
+    /// The rest verdict differs from the feasible solve's on a borderline problem.
+    borderline: usize,
+}
+
+/// s is within `tol`·max(1, s) of the oracle's.
+fn close(ours: f64, oracle: f64, tol: f64) -> f64 {
+    let d = (ours - oracle).abs() / oracle.abs().max(1.0);
+    assert!(d <= tol, "{ours} vs Clarabel {oracle}");
+    d
+}
+
+fn against_clarabel<const N: usize>(seed: u64, count: usize) -> Tally {
+    let mut rng = Rng::new(seed);
+    let mut t = Tally::default();
+    for case in 0..count {
+        let (j, w0, w1, lim) = problem::<N>(&mut rng);
+        let Ok(ours) = capacity(&j, &w0, &w1, &lim) else { continue };
+        t.cases += 1;
+        // The rest verdict is the feasible solve's, but for problems on the edge.
+        if ours.rest_feasible() != feasible(&j, &w0, &lim) {
+            let d = 1e-7 * lim.max;
+            let loose = TensionLimits { min: lim.min - d, max: lim.max + d };
+            let tight = TensionLimits { min: lim.min + d, max: lim.max - d };
+            assert!(
+                feasible(&j, &w0, &loose) && !feasible(&j, &w0, &tight),
+                "N = {N}, case {case}: rest verdict {ours:?} is not the solve's"
+            );
+            t.borderline += 1;
+        }
+        let (top, bottom) = (clarabel_capacity(&j, &w0, &w1, &lim, 1.0), clarabel_capacity(&j, &w0, &w1, &lim, -1.0));
+        match (top, bottom, ours.range) {
+            (Lp::Optimal(hi), Lp::Optimal(lo), Some((a, b))) => {
+                let d = close(b, hi, 1e-6).max(close(a, lo, 1e-6));
+                t.max_rel_diff = t.max_rel_diff.max(d);
+                if a == 0.0 { t.rest += 1 } else { t.lifted += 1 }
+            }
+            (Lp::Infeasible, _, None) => t.none += 1,
+            (Lp::Unknown(_), _, _) | (_, Lp::Unknown(_), _) => t.clarabel_unknown += 1,
+            (top, bottom, range) => {
+                panic!("N = {N}, case {case}: Clarabel max {top:?}, min {bottom:?}; ours {range:?}")
+            }
+        }
+    }
+    eprintln!("N = {N}: {t:?}");
+    assert!(t.rest * 5 >= t.cases, "too few rest-feasible cases to mean anything: {t:?}");
+    assert!(t.none > 0 && t.lifted > 0, "a kind of case is missing: {t:?}");
+    assert!(t.clarabel_unknown * 50 <= t.cases, "Clarabel failed too often: {t:?}");
+    assert!(t.borderline * 100 <= t.cases, "too many borderline rest verdicts: {t:?}");
+    t
+}
+
+#[test]
+fn capacity_matches_clarabel_n4() {
+    against_clarabel::<4>(41, cases(300, 3000));
+}
+
+#[test]
+fn capacity_matches_clarabel_n6() {
+    against_clarabel::<6>(61, cases(300, 3000));
+}
+
+#[test]
+fn capacity_matches_clarabel_n8() {
+    against_clarabel::<8>(81, cases(150, 1500));
+}
+
+/// Feasible at every s in [s_lo, s*] (s_lo = 0 where the rest wrench is feasible: then at
+/// every s below the capacity), infeasible just outside; nowhere when there is no range.
+fn monotone<const N: usize>(seed: u64) {
+    let mut rng = Rng::new(seed);
+    let (mut rest, mut lifted) = (0, 0);
+    for _ in 0..cases(200, 1000) {
+        let (j, w0, w1, lim) = problem::<N>(&mut rng);
+        let Ok(c) = capacity(&j, &w0, &w1, &lim) else { continue };
+        let Some((lo, hi)) = c.range else {
+            for s in [0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 16.0] {
+                assert!(!feasible(&j, &(w0 + w1 * s), &lim), "N = {N}: feasible at s = {s}, capacity says none");
+            }
+            continue;
+        };
+        assert!(hi.is_finite() && lo <= hi);
+        for k in 0..=20 {
+            let s = lo + (hi - lo) * k as f64 / 20.0;
+            let s = s.clamp(lo * (1.0 + 1e-9), hi * (1.0 - 1e-9));
+            assert!(feasible(&j, &(w0 + w1 * s), &lim), "N = {N}: infeasible at s = {s} in [{lo}, {hi}]");
+        }
+        let above = hi * (1.0 + 1e-6) + 1e-9;
+        assert!(!feasible(&j, &(w0 + w1 * above), &lim), "N = {N}: feasible at s = {above} > capacity {hi}");
+        if lo > 0.0 {
+            let below = lo * (1.0 - 1e-6) - 1e-9;
+            assert!(below < 0.0 || !feasible(&j, &(w0 + w1 * below), &lim), "N = {N}: feasible at {below} < {lo}");
+            lifted += 1;
+        } else {
+            rest += 1;
+        }
+    }
+    assert!(rest > 20 && lifted > 0, "rest-feasible {rest}, lifted {lifted}");
+}
+
+#[test]
+fn capacity_is_monotone_n4() {
+    monotone::<4>(42);
+}
+
+#[test]
+fn capacity_is_monotone_n6() {
+    monotone::<6>(62);
+}
+
+#[test]
+fn capacity_is_monotone_n7() {
+    monotone::<7>(72);
+}
+
+#[test]
+fn zero_cut_has_infinite_capacity() {
+    let mut rng = Rng::new(9);
+    let (j, w0, _, lim) = problem::<4>(&mut rng);
+    let (j6, w06, _, lim6) = problem::<6>(&mut rng);
+    for (rest, cap) in [
+        (feasible(&j, &w0, &lim), capacity(&j, &w0, &Wrench::zeros(), &lim).unwrap()),
+        (feasible(&j6, &w06, &lim6), capacity(&j6, &w06, &Wrench::zeros(), &lim6).unwrap()),
+    ] {
+        assert_eq!(cap.range, rest.then_some((0.0, f64::INFINITY)));
+    }
+}
+
+/// eq. (25) of the map (sgn = +1) equals the contact the simulation computes on the paper's
+/// path while it cuts, divided by F_c.
+#[test]
+fn contact_direction_is_the_simulations() {
+    let sim = Simulation::paper();
+    let p = &sim.params;
+    let mut cutting = 0;
+    for k in 0..=1000 {
+        let t = k as f64 * 0.01;
+        let tip = sim.planned_tip(t);
+        let contact = p.contact.contact(&tip, PAPER_ENERGY);
+        if !contact.active {
+            continue;
+        }
+        cutting += 1;
+        let rc = nalgebra::Rotation2::new(tip.phi) * p.tool.tip_offset();
+        let c = contact_direction(p.contact.workpiece().slope(), p.contact.cutting().thrust_ratio(), &rc);
+        assert!((c - contact.c).amax() < 1e-14, "t = {t}: {c} vs {}", contact.c);
+        let cut = StaticCut::new(p, tip.phi, PAPER_ENERGY);
+        assert!((cut.w1 + contact.wrench()).amax() < 1e-9);
+        assert!((cut.cut_force - 1600.0).abs() < 1e-9);
+    }
+    assert_eq!(cutting, 385);
+}
+
+/// Where the paper run is feasible (everywhere), its tip lies in the s = 1 region of the map
+/// at the sample's angle, and the map's capacity there agrees with the dynamic margin: the
+/// run's wrench differs from the static one only by the small inertia term M ẍ.
+#[test]
+fn paper_path_lies_in_the_feasible_region() {
+    let steps = common::run(Simulation::paper());
+    let params = Scenario::default().params::<4>().unwrap();
+    let map0 = StaticCut::new(&params, 0.0, PAPER_ENERGY);
+    let mut least = f64::INFINITY;
+    for step in steps.iter().filter(|s| s.contact.active) {
+        assert!(step.solution.feasible);
+        let cut = StaticCut::new(&params, step.tip.phi, PAPER_ENERGY);
+        let here = cut.evaluate(step.tip.pos);
+        assert!(here.feasible && here.capacity.capacity() >= 1.0, "t = {}: {here:?}", step.time);
+        least = least.min(here.capacity.capacity());
+        // The map at the path's start angle (φ = 0; the run turns by at most 2°).
+        let flat = map0.evaluate(step.tip.pos);
+        assert!(flat.feasible, "t = {}: outside the φ = 0 map's s = 1 region: {flat:?}", step.time);
+        // Static vs dynamic peak tension: within 1 % (inertia is a few newtons).
+        let dyn_peak = step.solution.tensions.max();
+        assert!((here.max_tension - dyn_peak).abs() <= 0.01 * dyn_peak, "t = {}", step.time);
+    }
+    // 70 kN over a 21.6 kN peak: the cut could be about 3× as hard somewhere on the path.
+    assert!(least > 2.0 && least < 5.0, "least capacity on the path {least}");
+    eprintln!("least capacity along the paper's cut: {least:.4}");
+}
+
+/// The grid spans the anchors' box, edges included, row-major from the lowest y.
+#[test]
+fn grid_spans_the_frame() {
+    let params = Scenario::default().params::<4>().unwrap();
+    let g = grid(&params.machine, 5);
+    assert_eq!(g.len(), 25);
+    assert_eq!(g[0], Vec2::new(-1.0, -0.75));
+    assert_eq!(g[4], Vec2::new(1.0, -0.75));
+    assert_eq!(g[24], Vec2::new(1.0, 0.75));
+    assert_eq!(g[5], Vec2::new(-1.0, -0.375));
+}
