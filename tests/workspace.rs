@@ -282,3 +282,55 @@ fn grid_spans_the_frame() {
     assert_eq!(g[24], Vec2::new(1.0, 0.75));
     assert_eq!(g[5], Vec2::new(-1.0, -0.375));
 }
+
+/// `check`'s verdict per material of Table 1 (min and max u_t, sharp and dull) is the full
+/// run's: the same feasibility at every sample, so the same first infeasible time and count;
+/// and its least capacity s* is where the full run, with u_t scaled by s*, turns infeasible.
+#[test]
+fn path_check_agrees_with_full_runs() {
+    use cablecut::model::cutting::MATERIALS;
+    use cablecut::model::pathcheck::check_path;
+    use cablecut::model::scenario::{EnergyLevel, EnergySpec};
+    let mut failing = 0;
+    for m in &MATERIALS {
+        for level in [EnergyLevel::Min, EnergyLevel::Max] {
+            for dull in [false, true] {
+                let mut s = Scenario::default();
+                s.material.name = m.key.into();
+                s.material.specific_energy = EnergySpec::Level(level);
+                s.material.dull_tool = dull;
+                let params = s.params::<4>().unwrap();
+                let u = s.specific_energy().unwrap();
+                let check = check_path(&params, s.simulation.sample_times(), u).unwrap();
+                let mut sim = Simulation::new(params.clone());
+                let (mut bad, mut first) = (0, None);
+                for t in s.simulation.sample_times() {
+                    let step = sim.evaluate(t, &sim.planned_tip(t), u, &Wrench::zeros()).unwrap();
+                    if !step.solution.feasible {
+                        bad += 1;
+                        first.get_or_insert(t);
+                    }
+                    sim.commit(&step);
+                }
+                let case = format!("{} {level:?} dull {dull}", m.key);
+                assert_eq!(check.feasible, bad == 0, "{case}");
+                assert_eq!(check.infeasible_samples, bad, "{case}");
+                assert_eq!(check.first_infeasible, first, "{case}");
+                assert_eq!(check.samples, 1001);
+                assert_eq!(check.cut_samples, 385);
+                assert_eq!(check.feasible, check.least_capacity >= 1.0, "{case}: {check:?}");
+                failing += usize::from(!check.feasible);
+                // At the least-capacity sample, the full model with u_t × s* is on the edge.
+                let at = |scale: f64| {
+                    let sim = Simulation::new(params.clone());
+                    let t = check.least_time;
+                    sim.evaluate(t, &sim.planned_tip(t), u * scale, &Wrench::zeros()).unwrap().solution.feasible
+                };
+                let s_star = check.least_capacity;
+                assert!(at(s_star * (1.0 - 1e-7)) && !at(s_star * (1.0 + 1e-7)), "{case}: s* = {s_star}");
+            }
+        }
+    }
+    // Aluminium and magnesium pass, except aluminium at max with a dull tool (s* = 0.943).
+    assert_eq!(failing, 33);
+}

@@ -5,10 +5,14 @@
 //! Exit codes: 0 success, 1 the model failed at some time (or an output could not be
 //! written), 2 the command line or the scenario is invalid.
 
+#[path = "cablecut/maps.rs"]
+mod maps;
 #[path = "cablecut/plots.rs"]
 mod plots;
 #[path = "cablecut/record.rs"]
 mod record;
+#[path = "cablecut/study.rs"]
+mod study;
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -36,6 +40,12 @@ struct Cli {
 enum Command {
     /// Simulate a scenario; write timeseries.csv, summary.json and the SVG figures 6–8.
     Simulate(SimulateArgs),
+    /// Map the wrench-feasible workspace of the cut and its cutting capacity; write
+    /// workspace.csv and workspace.svg.
+    Workspace(study::WorkspaceArgs),
+    /// Pre-check the path for every material of Table 1 (min and max u_t, sharp and dull);
+    /// print a table and write check.json.
+    Check(study::CheckArgs),
 }
 
 #[derive(Args, Debug)]
@@ -53,7 +63,7 @@ struct SimulateArgs {
 
 /// A failure, as a message and its exit code.
 #[derive(Debug)]
-enum Failure {
+pub(crate) enum Failure {
     /// Bad scenario or arguments: exit 2.
     Input(String),
     /// The model or the output failed: exit 1.
@@ -78,6 +88,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Simulate(args) => simulate(&args),
+        Command::Workspace(args) => study::workspace(&args),
+        Command::Check(args) => study::check(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -93,7 +105,7 @@ fn main() -> ExitCode {
 }
 
 fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
-    let scenario = load(args)?;
+    let scenario = load(args.scenario.as_deref(), args.dt)?;
     if let Some(w) = energy_warning(&scenario) {
         eprintln!("warning: {w}");
     }
@@ -113,23 +125,23 @@ fn simulate(args: &SimulateArgs) -> Result<(), Failure> {
 /// The scenario file (or the paper's), with `--dt` applied, validated once (so that `--dt`
 /// overrides the file's simulation.dt before either is checked), with at most
 /// [`MAX_WIRES_RUN`] wires.
-fn load(args: &SimulateArgs) -> Result<Scenario, Failure> {
-    let mut scenario = match &args.scenario {
+pub(crate) fn load(file: Option<&Path>, dt: Option<f64>) -> Result<Scenario, Failure> {
+    let mut scenario = match file {
         None => Scenario::default(),
         Some(path) => {
             let text = fs::read_to_string(path)
                 .map_err(|e| Failure::Input(format!("cannot read scenario {}: {e}", path.display())))?;
-            toml::from_str::<Scenario>(&text).map_err(|e| scenario_error(args, &e))?
+            toml::from_str::<Scenario>(&text).map_err(|e| scenario_error(file, &e))?
         }
     };
-    if let Some(dt) = args.dt {
+    if let Some(dt) = dt {
         scenario.simulation.dt = dt;
     }
     scenario.validate().map_err(|e| {
         let from_flag =
-            args.dt.is_some() && matches!(&e, ModelError::InvalidParameter { name, .. } if name == "simulation.dt");
+            dt.is_some() && matches!(&e, ModelError::InvalidParameter { name, .. } if name == "simulation.dt");
         let from = if from_flag { " (simulation.dt from --dt)" } else { "" };
-        scenario_error(args, &format!("{e}{from}"))
+        scenario_error(file, &format!("{e}{from}"))
     })?;
     let n = scenario.wires();
     if n > MAX_WIRES_RUN {
@@ -139,15 +151,15 @@ fn load(args: &SimulateArgs) -> Result<Scenario, Failure> {
                 "needs 4 to {MAX_WIRES_RUN} anchors in this program (the model supports 4 to {MAX_WIRES}), got {n}"
             ),
         );
-        return Err(scenario_error(args, &e));
+        return Err(scenario_error(file, &e));
     }
     Ok(scenario)
 }
 
 /// A scenario error as the CLI reports every one: `scenario FILE: ` first when it comes from
 /// a file.
-fn scenario_error(args: &SimulateArgs, e: &dyn std::fmt::Display) -> Failure {
-    match &args.scenario {
+fn scenario_error(file: Option<&Path>, e: &dyn std::fmt::Display) -> Failure {
+    match file {
         Some(path) => Failure::Input(format!("scenario {}: {e}", path.display())),
         None => Failure::Input(e.to_string()),
     }
@@ -155,7 +167,7 @@ fn scenario_error(args: &SimulateArgs, e: &dyn std::fmt::Display) -> Failure {
 
 /// A warning when a specific energy given as a value lies outside Table 1's range for the named
 /// material (before the dull-tool factor, as [`cutting::Material::energy_in_range`] checks).
-fn energy_warning(s: &Scenario) -> Option<String> {
+pub(crate) fn energy_warning(s: &Scenario) -> Option<String> {
     let EnergySpec::Value(v) = s.material.specific_energy else { return None };
     let m = cutting::material(&s.material.name)?;
     let (lo, hi) = m.range_j_mm3();
@@ -248,7 +260,7 @@ fn write_outputs(run: &Run, dir: &Path) -> Result<Vec<PathBuf>, Failure> {
 }
 
 /// `v` with `d` decimals, without a minus sign on a rounded zero.
-fn fixed(v: f64, d: usize) -> String {
+pub(crate) fn fixed(v: f64, d: usize) -> String {
     let s = format!("{v:.d$}");
     if s.bytes().all(|c| matches!(c, b'-' | b'0' | b'.')) { s.trim_start_matches('-').to_string() } else { s }
 }
@@ -260,7 +272,7 @@ fn signed(v: f64, d: usize) -> String {
 }
 
 /// A time in s for people: at most 6 decimals, trailing zeros dropped.
-fn secs(t: f64) -> String {
+pub(crate) fn secs(t: f64) -> String {
     let s = fixed(t, 6);
     if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
 }

@@ -9,6 +9,7 @@ pub mod error;
 pub mod geometry;
 pub mod kinematics;
 pub mod math;
+pub mod pathcheck;
 pub mod scenario;
 pub mod stiffness;
 pub mod tensions;
