@@ -182,7 +182,9 @@ impl Drop for Fmu {
     }
 }
 
-/// Asserts two runs are equal bit for bit (the conformance suite's check).
+/// Asserts two runs are equal bit for bit (the conformance suite's check). Not every test
+/// that includes this module uses it.
+#[allow(unused_imports)]
 pub use fmi2_host::conformance::assert_same_run;
 
 /// FNV-1a 64, the checksum of the serialized state format (src/fmi2/snapshot.rs).
