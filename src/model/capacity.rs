@@ -204,9 +204,94 @@ impl Tableau {
         }
     }
 
+    /// The value of column `c` at the current basis (0 if non-basic).
+    fn value(&self, c: usize) -> f64 {
+        (0..self.m).find(|&k| self.head[k] == c).map_or(0.0, |k| self.t[k][RHS])
+    }
+
     /// The value of x₀ = s at the current basis.
     fn s(&self) -> f64 {
-        (0..self.m).find(|&k| self.head[k] == 0).map_or(0.0, |k| self.t[k][RHS])
+        self.value(0)
+    }
+}
+
+/// A small linear program over x = (x₀, μ⁺, μ⁻) ≥ 0 with μ = μ⁺ − μ⁻ ∈ ℝʳ free: at most
+/// 2·[`MAX_WIRES`] rows c₀ x₀ + cᵀμ ≤ rhs, maximize ±x₀. The same Bland's-rule tableau as the
+/// capacity's, for the tension objectives of [`super::tensions`] (whose rows hold at x = 0,
+/// so phase 1 is a no-op there). Entries should be of order 1 (the caller scales).
+#[derive(Clone, Copy)]
+pub(crate) struct Lp {
+    tab: Tableau,
+    r: usize,
+    art: usize,
+}
+
+impl Lp {
+    /// An empty program in x₀ and r free variables, for at most `max_rows` rows.
+    pub(crate) fn new(r: usize, max_rows: usize) -> Self {
+        let ncol = 1 + 2 * r;
+        let art = ncol + max_rows;
+        Self { tab: Tableau { t: [[0.0; COLS]; ROWS + 1], head: [0; ROWS], m: 0, width: art + 1 }, r, art }
+    }
+
+    /// Adds the row c₀ x₀ + Σ_k c_k μ_k ≤ rhs (none if rhs = +∞).
+    pub(crate) fn row(&mut self, c0: f64, c: &[f64], rhs: f64) {
+        if !rhs.is_finite() && rhs > 0.0 {
+            return;
+        }
+        let (m, r, ncol) = (self.tab.m, self.r, 1 + 2 * self.r);
+        let row = &mut self.tab.t[m];
+        row[0] = c0;
+        for k in 0..r {
+            row[1 + k] = c[k];
+            row[1 + r + k] = -c[k];
+        }
+        row[ncol + m] = 1.0;
+        row[self.art] = -1.0;
+        row[RHS] = rhs;
+        self.tab.head[m] = ncol + m;
+        self.tab.m += 1;
+    }
+
+    /// Phase 1: `Ok(false)` when the rows have no solution x ≥ 0 (infeasibility above
+    /// `FEASIBILITY_TOL`); then the phase-1 variable is dropped.
+    pub(crate) fn phase1(&mut self) -> Result<bool, SolveError> {
+        let tab = &mut self.tab;
+        let art = self.art;
+        let worst = (0..tab.m).fold(0, |w, k| if tab.t[k][RHS] < tab.t[w][RHS] { k } else { w });
+        if tab.t[worst][RHS] < 0.0 {
+            tab.t[Tableau::OBJ][art] = 1.0;
+            tab.pivot(worst, art);
+            tab.run()?;
+            if -tab.t[Tableau::OBJ][RHS] > FEASIBILITY_TOL {
+                return Ok(false);
+            }
+            // t leaves the basis (degenerately) if it is still in it.
+            if let Some(k) = (0..tab.m).find(|&k| tab.head[k] == art) {
+                if let Some(c) = (0..art).max_by(|&x, &y| tab.t[k][x].abs().total_cmp(&tab.t[k][y].abs())) {
+                    if tab.t[k][c].abs() > PIVOT_TOL {
+                        tab.pivot(k, c);
+                    }
+                }
+            }
+        }
+        for k in 0..=ROWS {
+            tab.t[k][art] = 0.0;
+        }
+        tab.width = art;
+        Ok(true)
+    }
+
+    /// Maximizes `sign`·x₀ from the current (feasible) basis: `Ok(Some(x₀))` at an optimum,
+    /// `Ok(None)` when unbounded.
+    pub(crate) fn maximize(&mut self, sign: f64) -> Result<Option<f64>, SolveError> {
+        self.tab.objective(sign);
+        Ok(self.tab.run()?.then(|| self.tab.s()))
+    }
+
+    /// μ_k = μ⁺_k − μ⁻_k at the current basis.
+    pub(crate) fn mu(&self, k: usize) -> f64 {
+        self.tab.value(1 + k) - self.tab.value(1 + self.r + k)
     }
 }
 
@@ -226,62 +311,26 @@ fn simplex_capacity<const N: usize>(
     let scale = limits.min.abs().max(if limits.max.is_finite() { limits.max.abs() } else { 0.0 }).max(1.0);
     // b = 0: w₁ = 0, the same verdict at every s.
     let bs = if bmax > 0.0 { bmax } else { 1.0 };
-    let ncol = 1 + 2 * r; // structural columns
-    let art = ncol + 2 * N; // the phase-1 variable's column (after the slacks)
-    let mut tab = Tableau { t: [[0.0; COLS]; ROWS + 1], head: [0; ROWS], m: 0, width: art + 1 };
+    let mut lp = Lp::new(r, 2 * N);
     // Row: sign·(b_i s + n_i μ) ≤ rhs.
     let mut row = |sign: f64, rhs: f64, i: usize| {
-        if !rhs.is_finite() && rhs > 0.0 {
-            return; // no upper bound
-        }
-        let m = tab.m;
-        let row = &mut tab.t[m];
-        row[0] = sign * b[i] / bs;
-        for k in 0..r {
-            row[1 + k] = sign * basis[k][i];
-            row[1 + r + k] = -sign * basis[k][i];
-        }
-        row[ncol + m] = 1.0;
-        row[art] = -1.0;
-        row[RHS] = rhs / scale;
-        tab.head[m] = ncol + m;
-        tab.m += 1;
+        let c: [f64; MAX_WIRES] = std::array::from_fn(|k| if k < r { sign * basis[k][i] } else { 0.0 });
+        lp.row(sign * b[i] / bs, &c[..r], rhs / scale);
     };
     for i in 0..N {
         row(1.0, limits.max - a[i], i);
         row(-1.0, a[i] - limits.min, i);
     }
-    // Phase 1: minimize t, i.e. maximize −t.
-    let worst = (0..tab.m).fold(0, |w, k| if tab.t[k][RHS] < tab.t[w][RHS] { k } else { w });
-    if tab.t[worst][RHS] < 0.0 {
-        tab.t[Tableau::OBJ][art] = 1.0;
-        tab.pivot(worst, art);
-        tab.run()?;
-        if -tab.t[Tableau::OBJ][RHS] > FEASIBILITY_TOL {
-            return Ok(Capacity { range: None });
-        }
-        // t leaves the basis (degenerately) if it is still in it.
-        if let Some(k) = (0..tab.m).find(|&k| tab.head[k] == art) {
-            if let Some(c) = (0..art).max_by(|&x, &y| tab.t[k][x].abs().total_cmp(&tab.t[k][y].abs())) {
-                if tab.t[k][c].abs() > PIVOT_TOL {
-                    tab.pivot(k, c);
-                }
-            }
-        }
+    if !lp.phase1()? {
+        return Ok(Capacity { range: None });
     }
-    for k in 0..=ROWS {
-        tab.t[k][art] = 0.0;
-    }
-    tab.width = art;
     if !(bmax > 0.0) {
         return Ok(Capacity { range: Some((0.0, f64::INFINITY)) });
     }
-    let mut low = tab;
-    tab.objective(1.0);
-    let hi = if tab.run()? { tab.s() * scale / bs } else { f64::INFINITY };
-    low.objective(-1.0);
-    low.run()?;
+    let mut low = lp;
+    let hi = lp.maximize(1.0)?.map_or(f64::INFINITY, |s| s * scale / bs);
+    let s_lo = low.maximize(-1.0)?.unwrap_or(0.0);
     // A basic s at round-off level is s = 0.
-    let lo = if low.s() > FEASIBILITY_TOL { low.s() * scale / bs } else { 0.0 };
+    let lo = if s_lo > FEASIBILITY_TOL { s_lo * scale / bs } else { 0.0 };
     Ok(Capacity { range: Some((lo.max(0.0), hi.max(lo))) })
 }

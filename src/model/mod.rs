@@ -257,10 +257,11 @@ impl<const N: usize> Simulation<N> {
             return Err(ModelError::NonFiniteResult { t, what: "the wrench on the platform" });
         }
         let solution =
-            tensions::solve_with(&wires.jacobian, &required, &p.limits, p.infeasible, p.rho).map_err(|e| match e {
-                tensions::SolveError::Singular { condition } => ModelError::Singular { t, condition },
-                tensions::SolveError::IterationLimit => ModelError::SolverIterationLimit { t },
-            })?;
+            tensions::solve_objective(&wires.jacobian, &required, &p.limits, p.objective, p.infeasible, p.rho)
+                .map_err(|e| match e {
+                    tensions::SolveError::Singular { condition } => ModelError::Singular { t, condition },
+                    tensions::SolveError::IterationLimit => ModelError::SolverIterationLimit { t },
+                })?;
         let spool_speeds = dynamics::spool_speeds(&p.machine, &length_rates);
         let initial = if h.count == 0 { wires.lengths } else { h.initial_lengths };
         let spool_angles = dynamics::spool_angles(&p.machine, &wires.lengths, &initial);

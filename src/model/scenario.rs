@@ -8,7 +8,7 @@ use super::dynamics::SpoolAcceleration;
 use super::error::ModelError;
 use super::geometry::Machine;
 use super::math::{PerWire, Vec2};
-use super::tensions::{Infeasible, MAX_WIRES, TensionLimits, mean_radius};
+use super::tensions::{Infeasible, MAX_WIRES, Objective, TensionLimits, mean_radius};
 use super::trajectory::{PlannedPath, Tool, Workpiece};
 use super::wire_rope::{Catalogue, Family, PAPER_ROPE};
 use super::wrench::ContactModel;
@@ -206,6 +206,31 @@ pub struct LimitSpec {
     /// the bounds, least wrench residual) or "balanced" (the wrench balanced, least squared
     /// bound violation).
     pub infeasible: InfeasibleSpec,
+    /// Which tensions among those within the bounds: "least-norm" (least ‖τ‖, the paper's),
+    /// "max-margin" (the largest distance to the nearest bound) or "min-max" (the smallest
+    /// largest tension).
+    pub objective: ObjectiveSpec,
+}
+
+/// `limits.objective`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ObjectiveSpec {
+    #[default]
+    LeastNorm,
+    MaxMargin,
+    MinMax,
+}
+
+impl ObjectiveSpec {
+    /// The scenario's spelling: "least-norm", "max-margin" or "min-max".
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::LeastNorm => "least-norm",
+            Self::MaxMargin => "max-margin",
+            Self::MinMax => "min-max",
+        }
+    }
 }
 
 /// `limits.infeasible`.
@@ -317,6 +342,7 @@ impl Default for LimitSpec {
             tension_max: DEFAULT_TENSION_MAX,
             safety_factor: 3.0,
             infeasible: InfeasibleSpec::Bounded,
+            objective: ObjectiveSpec::LeastNorm,
         }
     }
 }
@@ -340,6 +366,8 @@ pub struct Params<const N: usize> {
     pub limits: TensionLimits,
     /// What the tension solve returns where the path is infeasible.
     pub infeasible: Infeasible,
+    /// Which tensions within the bounds the solve picks.
+    pub objective: Objective,
     /// ρ, the mean attachment radius: the length that weighs the moment residual of
     /// [`Infeasible::Bounded`] against the forces (m).
     pub rho: f64,
@@ -589,6 +617,11 @@ impl Scenario {
             infeasible: match self.limits.infeasible {
                 InfeasibleSpec::Bounded => Infeasible::Bounded,
                 InfeasibleSpec::Balanced => Infeasible::Balanced,
+            },
+            objective: match self.limits.objective {
+                ObjectiveSpec::LeastNorm => Objective::LeastNorm,
+                ObjectiveSpec::MaxMargin => Objective::MaxMargin,
+                ObjectiveSpec::MinMax => Objective::MinMax,
             },
             rho,
             spool_acceleration: match self.simulation.spool_acceleration {

@@ -71,6 +71,41 @@ impl Infeasible {
     }
 }
 
+/// Which tension vector [`solve_objective`] picks among all that balance the wrench within
+/// [τ_min, τ_max] (the parameter `tensions.objective`; [`Objective::code`] is its value).
+/// Every objective reports the same diagnostics (margin, binding wire, interval); where no
+/// tensions within the bounds exist, all return what [`Infeasible`] says.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum Objective {
+    /// 0 (default): the least 2-norm ‖τ‖ (SPEC-NOTES 7, the paper's reading): [`solve_with`].
+    #[default]
+    LeastNorm = 0,
+    /// 1: the largest margin t = min_i min(τ_i − τ_min, τ_max − τ_i), the LP
+    /// max t s.t. τ_min + t ≤ τ ≤ τ_max − t, Jᵀτ = w; among maximizers the least ‖τ‖.
+    MaxMargin = 1,
+    /// 2: the smallest largest tension, the LP min t s.t. τ ≤ t, τ_min ≤ τ ≤ τ_max, Jᵀτ = w;
+    /// among minimizers the least ‖τ‖.
+    MinMax = 2,
+}
+
+impl Objective {
+    /// The parameter value: 0 least-norm, 1 max-margin, 2 min-max.
+    pub const fn code(self) -> u8 {
+        self as u8
+    }
+
+    /// The objective of a parameter value, `None` for anything but 0, 1 and 2.
+    pub const fn from_code(code: u8) -> Option<Self> {
+        match code {
+            0 => Some(Self::LeastNorm),
+            1 => Some(Self::MaxMargin),
+            2 => Some(Self::MinMax),
+            _ => None,
+        }
+    }
+}
+
 /// The resolved tensions at one instant.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TensionSolution<const N: usize> {
@@ -254,6 +289,219 @@ pub fn solve_with<const N: usize>(
         return Ok(s);
     }
     bounded(j, w, limits, rho)
+}
+
+/// [`solve_with`] for the objective `objective`. [`Objective::LeastNorm`] is [`solve_with`]
+/// itself (bit for bit). The others first make the least-norm solve, which decides
+/// feasibility (and, where infeasible, is the answer: `infeasible` applies unchanged), then
+/// move λ to the objective's optimum over the same polytope
+/// P = {λ : τ_min ≤ τ_p + Nλ ≤ τ_max} ([`optimize`]). Where max-margin is unbounded
+/// (τ_max = ∞), the least-norm tensions are returned.
+pub fn solve_objective<const N: usize>(
+    j: &Jacobian<N>,
+    w: &Wrench,
+    limits: &TensionLimits,
+    objective: Objective,
+    infeasible: Infeasible,
+    rho: f64,
+) -> Result<TensionSolution<N>, SolveError> {
+    let s = solve_with(j, w, limits, infeasible, rho)?;
+    if objective == Objective::LeastNorm || !s.feasible {
+        return Ok(s);
+    }
+    optimize(j, w, limits, objective, s)
+}
+
+/// Relative width δ/T of the optimal face taken for the least-norm tie-break for r > 1
+/// (T = max(|τ_min|, finite |τ_max|, 1)): the optimum's value is met to within δ.
+pub const FACE_TOLERANCE: f64 = 1e-11;
+
+/// The objective's optimum from the feasible least-norm solution `ln`.
+///
+/// - r = 1 (four wires), exact without iteration: along τ = τ_p + nλ the margin
+///   m(λ) = min_i min(τ_i − τ_min, τ_max − τ_i) is concave and the largest tension
+///   M(λ) = max_i τ_i convex, both piecewise linear, so their optimum over [λ_lo, λ_hi] is
+///   an end of it or a crossing of a rising and a falling line; every candidate is
+///   evaluated and the best kept. The optimal set is the interval of the bounds moved to
+///   the optimum (t* for max-margin: [τ_min + t*, τ_max − t*]; min-max: [τ_min, t*]), and λ is
+///   0 clamped into it (least ‖τ‖; the interval is a point unless some n_i = 0), or the best
+///   candidate when round-off empties it.
+/// - r > 1: the LP in (t, μ), λ = λ_ln + μ, by the Bland's-rule simplex of
+///   [`super::capacity`], started at the least-norm point (every row holds at μ = 0, no
+///   phase 1). For min-max the rows τ_i ≤ τ_max are implied (t* ≤ max_i τ_ln,i ≤ τ_max) and
+///   dropped, and t = max_i τ_ln,i − v, v ≥ 0 maximized. The tie-break is the least-norm
+///   point (the active-set LDP) of the optimal face widened by δ = [`FACE_TOLERANCE`]·T,
+///   or the simplex's vertex if round-off empties that.
+#[cold]
+#[inline(never)]
+fn optimize<const N: usize>(
+    j: &Jacobian<N>,
+    w: &Wrench,
+    limits: &TensionLimits,
+    objective: Objective,
+    ln: TensionSolution<N>,
+) -> Result<TensionSolution<N>, SolveError> {
+    let tau_p = ln.particular;
+    let r = N - 3;
+    let mut basis = [PerWire::<N>::zeros(); MAX_WIRES];
+    if N == 4 {
+        basis[0] = cofactor_r1(j, w)?.1;
+    } else {
+        let dec = Decomposition::new(j)?;
+        for (k, b) in basis.iter_mut().enumerate().take(r) {
+            *b = dec.null_vector(k);
+        }
+    }
+    let basis = &basis[..r];
+    let mut lambda = ln.lambda;
+    if r == 1 {
+        let Some(l) = optimum_r1(&tau_p, &basis[0], limits, objective, ln.interval.unwrap_or((0.0, 0.0))) else {
+            return Ok(ln);
+        };
+        lambda[0] = l;
+    } else {
+        let Some(face) = optimum_lp(&ln.tensions, basis, limits, objective)? else {
+            return Ok(ln);
+        };
+        let (vertex, target) = face;
+        let mut ldp = Ldp::new(r);
+        for k in 0..N {
+            let row: [f64; MAX_WIRES] = std::array::from_fn(|c| if c < r { basis[c][k] } else { 0.0 });
+            ldp.push(&row[..r], target.min - tau_p[k]);
+            let neg: [f64; MAX_WIRES] = std::array::from_fn(|c| -row[c]);
+            ldp.push(&neg[..r], tau_p[k] - target.max);
+        }
+        match ldp.solve() {
+            Ok(Some(x)) => lambda[..r].copy_from_slice(&x[..r]),
+            _ => {
+                for k in 0..r {
+                    lambda[k] += vertex[k];
+                }
+            }
+        }
+    }
+    let mut tensions = tau_p;
+    for (k, b) in basis.iter().enumerate() {
+        tensions += b * lambda[k];
+    }
+    let (margin, binding_wire) = margin(&tensions, limits);
+    Ok(TensionSolution { tensions, lambda, margin, binding_wire, ..ln })
+}
+
+/// r = 1: λ at the objective's optimum over [λ_lo, λ_hi] = `interval` (see [`optimize`]);
+/// `None` where max-margin is unbounded.
+fn optimum_r1<const N: usize>(
+    tau_p: &PerWire<N>,
+    n: &PerWire<N>,
+    limits: &TensionLimits,
+    objective: Objective,
+    interval: (f64, f64),
+) -> Option<f64> {
+    // Lines c + sλ: max-margin the 2n distances to the bounds (finite ones), min-max the n tensions.
+    let mut lines = [(0.0, 0.0); 2 * MAX_WIRES];
+    let mut m = 0;
+    for i in 0..N {
+        lines[m] = (tau_p[i] - limits.min, n[i]);
+        m += 1;
+        if objective == Objective::MaxMargin && limits.max.is_finite() {
+            lines[m] = (limits.max - tau_p[i], -n[i]);
+            m += 1;
+        }
+    }
+    if objective == Objective::MinMax {
+        for l in lines[..m].iter_mut() {
+            l.0 += limits.min; // τ_i itself
+        }
+    }
+    let lines = &lines[..m];
+    // The objective to maximize: m(λ), or −M(λ).
+    let value = |l: f64| match objective {
+        Objective::MinMax => -lines.iter().fold(f64::NEG_INFINITY, |a, &(c, s)| a.max(c + s * l)),
+        _ => lines.iter().fold(f64::INFINITY, |a, &(c, s)| a.min(c + s * l)),
+    };
+    let (lo, hi) = interval;
+    let mut best = (f64::NEG_INFINITY, 0.0);
+    let mut consider = |l: f64| {
+        if l.is_finite() {
+            let l = l.max(lo).min(hi);
+            let v = value(l);
+            if v > best.0 {
+                best = (v, l);
+            }
+        }
+    };
+    consider(lo);
+    consider(hi);
+    for (a, &(c1, s1)) in lines.iter().enumerate() {
+        for &(c2, s2) in &lines[a + 1..] {
+            if (s1 > 0.0 && s2 < 0.0) || (s1 < 0.0 && s2 > 0.0) {
+                consider((c2 - c1) / (s1 - s2));
+            }
+        }
+    }
+    if objective == Objective::MaxMargin && !lines.iter().any(|l| l.1 < 0.0) {
+        return None; // m rises without end (τ_max = ∞)
+    }
+    if best.0 == f64::NEG_INFINITY {
+        return Some(0f64.max(lo).min(hi));
+    }
+    let (t, at) = best;
+    let face = match objective {
+        Objective::MinMax => TensionLimits { min: limits.min, max: -t },
+        _ => TensionLimits { min: limits.min + t, max: limits.max - t },
+    };
+    let (a, b) = interval_r1(tau_p, n, &face);
+    Some(if a <= b { 0f64.max(a).min(b) } else { at })
+}
+
+/// r > 1: the simplex LP of [`optimize`] from the least-norm tensions `tau_ln`. Returns the
+/// optimal vertex's μ (λ = λ_ln + μ) and the bounds of the optimal face widened by δ, or
+/// `None` where max-margin is unbounded.
+#[allow(clippy::type_complexity)]
+fn optimum_lp<const N: usize>(
+    tau_ln: &PerWire<N>,
+    basis: &[PerWire<N>],
+    limits: &TensionLimits,
+    objective: Objective,
+) -> Result<Option<([f64; MAX_WIRES], TensionLimits)>, SolveError> {
+    let r = basis.len();
+    let finite = |x: f64| if x.is_finite() { x.abs() } else { 0.0 };
+    let scale = finite(limits.min).max(finite(limits.max)).max(1.0);
+    let top = tau_ln.max();
+    let mut lp = super::capacity::Lp::new(r, 2 * N);
+    // (Every row holds at x = 0, so phase 1 only retires its variable.)
+    for i in 0..N {
+        let c: [f64; MAX_WIRES] = std::array::from_fn(|k| if k < r { basis[k][i] } else { 0.0 });
+        let neg: [f64; MAX_WIRES] = std::array::from_fn(|k| -c[k]);
+        // Round-off may leave the least-norm point a hair outside: the rows hold at μ = 0.
+        let lower = ((tau_ln[i] - limits.min) / scale).max(0.0);
+        match objective {
+            Objective::MinMax => {
+                // τ_i ≤ top − v  ⇔  (Nμ)_i + v ≤ top − τ_ln,i;  τ_i ≥ τ_min.
+                lp.row(1.0, &c[..r], ((top - tau_ln[i]) / scale).max(0.0));
+                lp.row(0.0, &neg[..r], lower);
+            }
+            _ => {
+                // τ_i ≤ τ_max − t  and  τ_i ≥ τ_min + t.
+                lp.row(1.0, &c[..r], ((limits.max - tau_ln[i]) / scale).max(0.0));
+                lp.row(1.0, &neg[..r], lower);
+            }
+        }
+    }
+    if !lp.phase1()? {
+        return Ok(None); // (the least-norm point is feasible: never)
+    }
+    let Some(x0) = lp.maximize(1.0)? else {
+        return Ok(None);
+    };
+    let mu: [f64; MAX_WIRES] = std::array::from_fn(|k| if k < r { lp.mu(k) * scale } else { 0.0 });
+    let delta = FACE_TOLERANCE * scale;
+    let t = x0 * scale;
+    let face = match objective {
+        Objective::MinMax => TensionLimits { min: limits.min, max: (top - t + delta).min(limits.max) },
+        _ => TensionLimits { min: limits.min + t - delta, max: limits.max - t + delta },
+    };
+    Ok(Some((mu, face)))
 }
 
 /// [`solve`] without the least-violation fallback (λ = 0 when infeasible): the same
