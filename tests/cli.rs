@@ -410,3 +410,26 @@ fn infeasible_cut_bounded_by_default_balanced_on_request() {
         }
     }
 }
+
+/// `limits.objective`: each objective runs, summary.json names it, and max-margin's least
+/// margin and min-max's peak tension are no worse than least-norm's.
+#[test]
+fn tension_objectives() {
+    let mut got = Vec::new();
+    for obj in ["least-norm", "max-margin", "min-max"] {
+        let (run, out) = simulate_file(&format!("objective-{obj}"), &format!("[limits]\nobjective = \"{obj}\"\n"), &[]);
+        assert!(run.status.success(), "stderr: {}", text(&run.stderr));
+        let console = text(&run.stdout);
+        assert_eq!(console.contains(&format!("objective {obj}")), obj != "least-norm", "{console}");
+        let s = summary(&out);
+        assert_eq!(s["tension_objective"], obj);
+        assert_eq!(s["all_feasible"], true);
+        got.push((f(&s, "min_margin_n"), f(&s, "max_tension_n")));
+    }
+    let [(ln_margin, ln_peak), (mm_margin, _), (_, mx_peak)] = got[..] else { unreachable!() };
+    assert!(mm_margin > ln_margin + 1.0, "max-margin {mm_margin} vs least-norm {ln_margin}");
+    assert!(mx_peak <= ln_peak * (1.0 + 1e-12), "min-max {mx_peak} vs least-norm {ln_peak}");
+    let (run, _) = simulate_file("objective-bad", "[limits]\nobjective = \"fastest\"\n", &[]);
+    assert!(!run.status.success());
+    assert!(text(&run.stderr).contains("objective"), "{}", text(&run.stderr));
+}

@@ -221,6 +221,7 @@ fn run<const N: usize>(scenario: &Scenario) -> Result<Run, Failure> {
         safety_factor,
         family,
         tension_limits: (limits.min, limits.max),
+        objective: scenario.limits.objective.name(),
         material: scenario.material.name.clone(),
         specific_energy: u_t,
         dull_tool: scenario.material.dull_tool,
@@ -310,11 +311,16 @@ fn print_summary(run: &Run, s: &Summary, written: &[PathBuf], paper: bool) {
         _ => println!("          the tool never cuts on this path"),
     }
     println!(
-        "tension:  peak {} N in wire {} at t = {} s (lowest {} N)",
+        "tension:  peak {} N in wire {} at t = {} s (lowest {} N){}",
         fixed(s.max_tension_n, 1),
         s.max_tension_wire,
         secs(s.max_tension_time_s),
-        fixed(s.min_tension_n, 3)
+        fixed(s.min_tension_n, 3),
+        if s.tension_objective == "least-norm" {
+            String::new()
+        } else {
+            format!("; objective {}", s.tension_objective)
+        }
     );
     println!(
         "torque:   peak |T| {} N·m in wire {} at t = {} s",

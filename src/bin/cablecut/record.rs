@@ -149,6 +149,8 @@ pub struct Run {
     pub safety_factor: f64,
     pub family: Family,
     pub tension_limits: (f64, f64),
+    /// `limits.objective`: "least-norm", "max-margin" or "min-max".
+    pub objective: &'static str,
     pub material: String,
     /// u_t before the dull-tool factor (J/m³).
     pub specific_energy: f64,
@@ -308,6 +310,8 @@ pub struct Summary {
     pub max_motor_torque_time_s: f64,
     pub tension_min_n: f64,
     pub tension_max_n: f64,
+    /// Which tensions within the bounds were taken (`limits.objective`).
+    pub tension_objective: String,
     pub all_feasible: bool,
     pub infeasible_samples: usize,
     pub first_infeasible_s: Option<f64>,
@@ -433,6 +437,7 @@ impl Summary {
             max_motor_torque_time_s: s[torque_k].time,
             tension_min_n: run.tension_limits.0,
             tension_max_n: run.tension_limits.1,
+            tension_objective: run.objective.to_string(),
             all_feasible: infeasible.is_empty(),
             infeasible_samples: infeasible.len(),
             first_infeasible_s: infeasible.first().map(|x| x.time),
