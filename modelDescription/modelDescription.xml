@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CableCut" guid="{3c192d8e-2899-b830-ff84-0ec16c80f0c0}" description="Planar 4-wire parallel manipulator machining an oblique cut (Agahi &amp; Notash): platform trajectory, Merchant cutting forces, least-norm wire tensions within bounds, motor torques, wire rope recommendation" author="cablecut" version="0.1.0" generationTool="cablecut fmu packager 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CableCut" guid="{76438560-b64a-19c9-795b-848e14b75bd5}" description="Planar 4-wire parallel manipulator machining an oblique cut (Agahi &amp; Notash): platform trajectory, Merchant cutting forces, least-norm wire tensions within bounds, motor torques, wire rope recommendation" author="cablecut" version="0.1.0" generationTool="cablecut fmu packager 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CableCut" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -538,6 +538,9 @@
     </ScalarVariable>
     <ScalarVariable name="cut.depthError" valueReference="154" description="tool deflection along the surface&apos;s outward normal: positive when the tool is pushed out of the material (the cut is shallower than planned)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tensions.objective" valueReference="155" description="which tensions among those within [tension.min, tension.max] that balance the wrench: 0 least 2-norm (the paper&apos;s); 1 max-margin, the largest min_i min(tau_i - tension.min, tension.max - tau_i); 2 min-max, the smallest largest tension; ties to least |tau|. Where infeasible, tensions.infeasible decides" causality="parameter" variability="tunable">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

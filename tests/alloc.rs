@@ -127,11 +127,19 @@ fn model_step_allocates_nothing_10000_steps() {
 /// initialization, each step is (inputs set) + fmi2DoStep + outputs read. Returns the
 /// allocation count (asserting zero is the caller's).
 fn fmu_steps(source: i32, dt: f64) -> (usize, usize) {
+    fmu_steps_with(source, 0, dt)
+}
+
+/// [`fmu_steps`] with `tensions.objective` = `objective`.
+fn fmu_steps_with(source: i32, objective: i32, dt: f64) -> (usize, usize) {
     let host = Host::new("alloc");
     let io = Io::new();
     let xy_phi = vrs(["toolPath.x", "toolPath.y", "toolPath.phi"]);
     if source != 0 {
         assert_eq!(host.set_int(vr("path.source"), source), fmi2Status::fmi2OK);
+    }
+    if objective != 0 {
+        assert_eq!(host.set_int(vr("tensions.objective"), objective), fmi2Status::fmi2OK);
     }
     host.init(0.0, Some(10.0));
     let steps = (10.0 / dt).round() as u64;
@@ -187,6 +195,31 @@ fn fmi2_do_step_allocates_nothing_path_source_2() {
     for dt in [0.01, 0.001] {
         let (n, bytes) = fmu_steps(2, dt);
         assert_eq!((n, bytes), (0, 0), "path.source 2, Δt {dt}: {n} allocations ({bytes} bytes)");
+    }
+}
+
+/// The tension objectives (`tensions.objective` 1 max-margin, 2 min-max) allocate nothing
+/// either, in the model and through the FMU.
+#[test]
+fn objectives_allocate_nothing() {
+    use cablecut::model::tensions::Objective;
+    for objective in [Objective::MaxMargin, Objective::MinMax] {
+        let mut sim = Simulation::<4>::paper();
+        sim.params.objective = objective;
+        let first = sim.evaluate(0.0, &sim.planned_tip(0.0), ENERGY, &Wrench::zeros()).expect("t = 0");
+        sim.commit(&first);
+        let (n, bytes) = counted(|| {
+            for k in 1..=1000u64 {
+                let t = k as f64 * 0.01;
+                let step = sim.evaluate(t, &sim.planned_tip(t), ENERGY, &Wrench::zeros()).expect("paper sample");
+                sim.commit(&step);
+            }
+        });
+        assert_eq!((n, bytes), (0, 0), "{objective:?}: {n} allocations ({bytes} bytes) in model steps");
+        for source in [0, 1] {
+            let (n, bytes) = fmu_steps_with(source, objective.code() as i32, 0.01);
+            assert_eq!((n, bytes), (0, 0), "{objective:?}, path.source {source}: {n} allocations ({bytes} bytes)");
+        }
     }
 }
 

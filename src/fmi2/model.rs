@@ -15,7 +15,7 @@ use super::variables::{Input as In, Key, UNITS, Variable, WIRES, table};
 use crate::model::cutting::MATERIALS;
 use crate::model::math::PerWire;
 use crate::model::math::{Vec2, Wrench};
-use crate::model::scenario::{Degrees, InfeasibleSpec, SpoolAccelerationSpec};
+use crate::model::scenario::{Degrees, InfeasibleSpec, ObjectiveSpec, SpoolAccelerationSpec};
 use crate::model::stiffness::{self, Analysis};
 use crate::model::trajectory::ToolPath;
 use crate::model::wire_rope::{Catalogue, Family, required_breaking_strength};
@@ -354,6 +354,11 @@ impl Model for CableCut {
                 InfeasibleSpec::Bounded => 0,
                 InfeasibleSpec::Balanced => 1,
             },
+            Key::TensionObjective => match self.scenario.limits.objective {
+                ObjectiveSpec::LeastNorm => 0,
+                ObjectiveSpec::MaxMargin => 1,
+                ObjectiveSpec::MinMax => 2,
+            },
             Key::BindingWire => self.output().solution.binding_wire as i32 + 1,
             Key::PeakWire => self.output().peak.wire as i32 + 1,
             _ => return None,
@@ -380,6 +385,10 @@ impl Model for CableCut {
             }
             Key::InfeasibleMode => {
                 self.scenario.limits.infeasible = [InfeasibleSpec::Bounded, InfeasibleSpec::Balanced][k]
+            }
+            Key::TensionObjective => {
+                self.scenario.limits.objective =
+                    [ObjectiveSpec::LeastNorm, ObjectiveSpec::MaxMargin, ObjectiveSpec::MinMax][k]
             }
             _ => return Err(no_value(var)),
         }

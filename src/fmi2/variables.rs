@@ -127,6 +127,7 @@ pub enum Key {
     DriveFeedback,
     AxialRigidity,
     InfeasibleMode,
+    TensionObjective,
     /// A Real input: its element of the input array.
     Input(Input),
     // Outputs
@@ -616,6 +617,11 @@ pub fn table() -> Vec<Variable> {
         .show("mm");
     t.output("cut.depthError", M, DepthError, Deps::All, "tool deflection along the surface's outward normal: positive when the tool is pushed out of the material (the cut is shallower than planned)")
         .show("mm");
+    t.param("tensions.objective", One, TensionObjective, "which tensions among those within [tension.min, tension.max] that balance the wrench: 0 least 2-norm (the paper's); 1 max-margin, the largest min_i min(tau_i - tension.min, tension.max - tau_i); 2 min-max, the smallest largest tension; ties to least |tau|. Where infeasible, tensions.infeasible decides")
+        .typed(Type::Integer)
+        .range(0.0, 2.0)
+        .tunable()
+        .field("limits.objective");
     t.finish()
 }
 
