@@ -213,6 +213,8 @@ pub fn winch_drive_check(so: &Path, guid: &str) -> Result<String, String> {
     };
     let stop = 0.05;
     check("fmi2SetupExperiment", fmu.setup(0.0, Some(stop)))?;
+    // A step from de-energized drives, not the settled start (drive.startSettled's default).
+    check("fmi2SetBoolean(drive.startSettled)", fmu.set_boolean(vr("drive.startSettled"), false))?;
     check("fmi2EnterInitializationMode", fmu.enter_init())?;
     let demands = [(800.0, 0.0), (1078.6, 4.1)];
     for (k, (torque, speed)) in demands.iter().enumerate() {
