@@ -2,7 +2,7 @@
 //! of them with a log that records everything, plus what the tests need by variable name.
 //! Tests also call the raw exports on `f.c`.
 
-#![allow(dead_code, unsafe_code)]
+#![allow(dead_code, unused_imports, unsafe_code)]
 
 use std::ffi::{CStr, CString};
 use std::ops::Deref;
