@@ -3,6 +3,7 @@
 //! (`fmi2_export::description`), a reproducible ZIP archive, and a self-check of the built
 //! library through its own fmi2 functions.
 
+pub mod platform;
 pub mod run;
 
 use std::io::{Cursor, Write};
@@ -123,24 +124,31 @@ pub fn documentation() -> String {
     d::documentation::<CableCut>()
 }
 
-/// Writes the .fmu: XML, documentation and the shared library, reproducibly (fixed order,
-/// 1980-01-01 timestamps, deflate, no zip64, no data descriptors).
-pub fn package(identifier: &str, library: &[u8], xml: &str, documentation: &str) -> Vec<u8> {
+/// Writes the .fmu: XML, documentation and the shared libraries, `(path in the archive,
+/// bytes)` in the order given, reproducibly (fixed order, 1980-01-01 timestamps, deflate, no
+/// zip64, no data descriptors).
+pub fn package(xml: &str, documentation: &str, libraries: &[(String, Vec<u8>)]) -> Vec<u8> {
     use zip::write::SimpleFileOptions;
     let mut zip = zip::ZipWriter::new(Cursor::new(Vec::new()));
     let opts = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default())
         .unix_permissions(0o644);
-    let so = format!("binaries/linux64/{identifier}.so");
-    let entries: [(&str, &[u8]); 3] = [
-        ("modelDescription.xml", xml.as_bytes()),
-        ("documentation/index.html", documentation.as_bytes()),
-        (&so, library),
-    ];
-    for (name, data) in entries {
+    let entries = [("modelDescription.xml", xml.as_bytes()), ("documentation/index.html", documentation.as_bytes())];
+    for (name, data) in entries.into_iter().chain(libraries.iter().map(|(n, d)| (n.as_str(), d.as_slice()))) {
         zip.start_file(name, opts).expect("zip to memory");
         zip.write_all(data).expect("zip to memory");
     }
     zip.finish().expect("zip to memory").into_inner()
+}
+
+/// `documentation/index.html` with a section naming the platforms this archive has a
+/// library for, before `</body>`.
+pub fn with_platforms(documentation: &str, platforms: &[platform::Platform]) -> String {
+    let items: String = platforms.iter().map(|p| format!("<li><code>binaries/{}</code></li>", p.name())).collect();
+    let section = format!("<h2>Platforms</h2>\n<ul>{items}</ul>\n");
+    match documentation.rfind("</body>") {
+        Some(i) => format!("{}{section}{}", &documentation[..i], &documentation[i..]),
+        None => format!("{documentation}{section}"),
+    }
 }

@@ -3,9 +3,17 @@
 //! does and runs it through its fmi2 functions (for CableCut: the paper's Section 3 scenario; for WinchDrive: a current-loop step).
 //! `--bless` rewrites each committed modelDescription.xml and docs/variables.md from the
 //! variable tables (then rebuild, so the new GUIDs are compiled in).
+//!
+//! `--platforms linux64,win64,darwin64` names the platforms to build, and fails, naming what
+//! to install, when a toolchain is missing. Without it, every platform whose toolchain is
+//! present is built and the others are skipped with a warning (linux64 always: without zig,
+//! against the build machine's glibc). See docs/platforms.md.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, ExitCode};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use fmu::platform::{GLIBC_MINIMUM, Platform, Toolchain};
 
 /// A path for the console: relative to the workspace root where it lies inside it.
 fn shown(root: &Path, p: &Path) -> String {
@@ -48,39 +56,66 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     }
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let mut build = Command::new(cargo);
-    build.args(["build", "--release", "--lib"]).current_dir(&root);
-    for f in &fmus {
-        build.args(["-p", f.package]);
-    }
-    if !build.status().is_ok_and(|s| s.success()) {
-        eprintln!("error: building the FMU libraries failed");
-        return ExitCode::FAILURE;
-    }
+    let tc = Toolchain::detect();
+    let platforms = match choose_platforms(&tc) {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
     let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
-    let out_dir = target.join("fmu");
-    std::fs::create_dir_all(&out_dir).expect("create target/fmu");
-    for f in &fmus {
-        let so = target.join(format!("release/lib{}.so", f.library));
-        let library = match std::fs::read(&so) {
-            Ok(b) => b,
+    let target = if target.is_absolute() { target } else { root.join(target) };
+    // libraries[f]: (path in the archive, file) per platform.
+    let mut libraries: Vec<Vec<(String, PathBuf)>> = fmus.iter().map(|_| Vec::new()).collect();
+    let mut costs = Vec::new();
+    for &p in &platforms {
+        let t0 = Instant::now();
+        println!("==== building {} ({})", p.name(), describe(p, &tc));
+        match p.build(&tc, &root, &target, &fmus) {
+            Ok(files) => {
+                for ((f, lib), file) in fmus.iter().zip(&mut libraries).zip(files) {
+                    lib.push((p.archive_path(f.identifier), file));
+                }
+            }
             Err(e) => {
-                eprintln!("error: cannot read {}: {e}", so.display());
+                eprintln!("error: building the {} libraries failed: {e}", p.name());
                 return ExitCode::FAILURE;
             }
-        };
-        let fmu_bytes = fmu::package(f.identifier, &library, &(f.model_description)(), &(f.documentation)());
+        }
+        costs.push(format!("{} {:.0} s", p.name(), t0.elapsed().as_secs_f64()));
+    }
+    let out_dir = target.join("fmu");
+    std::fs::create_dir_all(&out_dir).expect("create target/fmu");
+    for (f, libs) in fmus.iter().zip(&libraries) {
+        let mut contents = Vec::new();
+        for (name, file) in libs {
+            match std::fs::read(file) {
+                Ok(b) => contents.push((name.clone(), b)),
+                Err(e) => {
+                    eprintln!("error: cannot read {}: {e}", file.display());
+                    return ExitCode::FAILURE;
+                }
+            }
+        }
+        let doc = fmu::with_platforms(&(f.documentation)(), &platforms);
+        let fmu_bytes = fmu::package(&(f.model_description)(), &doc, &contents);
         let out = out_dir.join(format!("{}.fmu", f.identifier));
         std::fs::write(&out, &fmu_bytes).expect("write the .fmu");
+        let sizes: Vec<String> = contents.iter().map(|(n, b)| format!("{n} {} bytes", b.len())).collect();
         println!(
-            "wrote {} ({} bytes, library {} bytes, GUID {})",
+            "wrote {} ({} bytes: {}; GUID {})",
             shown(&root, &out),
             fmu_bytes.len(),
-            library.len(),
+            sizes.join(", "),
             f.compiled_guid
         );
-        match (f.self_check)(&so, f.compiled_guid) {
+        // The self-check runs the linux64 library, the one this machine can load.
+        let Some((_, so)) = libs.iter().zip(&platforms).find(|(_, p)| **p == Platform::Linux64).map(|(l, _)| l) else {
+            println!("(no linux64 library: the self-check is skipped)");
+            continue;
+        };
+        match (f.self_check)(so, f.compiled_guid) {
             Ok(report) => println!("{report}"),
             Err(e) => {
                 eprintln!("error: running the packaged {} library failed: {e}", f.identifier);
@@ -88,5 +123,90 @@ fn main() -> ExitCode {
             }
         }
     }
+    println!("platforms built: {}", costs.join(", "));
     ExitCode::SUCCESS
+}
+
+/// How platform `p` is built here, for the console.
+fn describe(p: Platform, tc: &Toolchain) -> String {
+    match p {
+        Platform::Linux64 if tc.linux_native() => "cargo build: the build machine's glibc".into(),
+        Platform::Linux64 => format!("cargo zigbuild, glibc {GLIBC_MINIMUM}"),
+        Platform::Win64 => "Debian's rustc, -Zbuild-std, x86_64-pc-windows-gnu, mingw-w64".into(),
+        Platform::Darwin64 => "Debian's rustc, -Zbuild-std, cargo zigbuild, x86_64 + arm64, llvm-lipo".into(),
+    }
+}
+
+/// The platforms of `--platforms a,b` (or `--platforms=a,b`), each with its toolchain; or,
+/// without the option, those whose toolchain is here, with a warning for the others.
+fn choose_platforms(tc: &Toolchain) -> Result<Vec<Platform>, String> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut requested = None;
+    let mut i = 0;
+    while i < args.len() {
+        let a = &args[i];
+        if let Some(v) = a.strip_prefix("--platforms=") {
+            requested = Some(v.to_owned());
+        } else if a == "--platforms" {
+            requested = Some(args.get(i + 1).ok_or("--platforms needs a list, e.g. linux64,win64,darwin64")?.clone());
+            i += 1;
+        } else {
+            return Err(format!(
+                "unknown argument {a}; usage: cargo run --release -p fmu [-- --platforms linux64,win64,darwin64 | --bless]"
+            ));
+        }
+        i += 1;
+    }
+    let Some(list) = requested else {
+        let mut chosen = Vec::new();
+        for p in Platform::ALL {
+            let missing = p.missing(tc);
+            if missing.is_empty() {
+                chosen.push(p);
+            } else {
+                eprintln!(
+                    "warning: skipping {}: the FMUs will have no binaries/{} library. Missing:",
+                    p.name(),
+                    p.name()
+                );
+                for m in missing {
+                    eprintln!("warning:   {m}");
+                }
+            }
+        }
+        if tc.linux_native() {
+            eprintln!(
+                "warning: no zig or cargo-zigbuild: the linux64 library needs the build machine's glibc, not {GLIBC_MINIMUM} \
+                 (pip install ziglang; cargo install cargo-zigbuild)"
+            );
+        }
+        if chosen.len() < Platform::ALL.len() {
+            eprintln!(
+                "warning: see docs/platforms.md; `--platforms linux64,win64,darwin64` makes a missing toolchain an error"
+            );
+        }
+        return Ok(chosen);
+    };
+    let mut chosen = Vec::new();
+    let mut problems = Vec::new();
+    for name in list.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+        let p = Platform::parse(name).ok_or_else(|| format!("unknown platform {name} (linux64, win64, darwin64)"))?;
+        if chosen.contains(&p) {
+            continue;
+        }
+        let mut missing = p.missing(tc);
+        if p == Platform::Linux64 && tc.linux_native() {
+            missing.push("zig and cargo-zigbuild, for glibc 2.17: pip install ziglang; cargo install cargo-zigbuild");
+        }
+        problems.extend(missing.into_iter().map(|m| format!("  {}: {m}", p.name())));
+        chosen.push(p);
+    }
+    if chosen.is_empty() {
+        return Err("--platforms names no platform".into());
+    }
+    if !problems.is_empty() {
+        return Err(format!("cannot build the requested platforms; install:\n{}", problems.join("\n")));
+    }
+    chosen.sort_by_key(|p| Platform::ALL.iter().position(|q| q == p));
+    Ok(chosen)
 }
