@@ -133,7 +133,8 @@ macro_rules! in_process {
     }};
 }
 
-/// A shared library opened with `dlopen(RTLD_NOW | RTLD_LOCAL)`, closed on drop.
+/// A shared library opened with `dlopen(RTLD_NOW | RTLD_LOCAL)` (on Windows `LoadLibraryW`),
+/// closed on drop.
 pub struct Library {
     handle: *mut c_void,
     path: String,
@@ -143,12 +144,7 @@ impl Library {
     /// Opens the library at `path`; every symbol it needs is resolved now.
     pub fn open(path: impl AsRef<Path>) -> Result<Library, String> {
         let path = path.as_ref().to_string_lossy().into_owned();
-        let c = CString::new(path.as_bytes()).map_err(|e| e.to_string())?;
-        // SAFETY: a NUL-terminated path; RTLD_NOW resolves every symbol up front.
-        let handle = unsafe { libc::dlopen(c.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-        if handle.is_null() {
-            return Err(dlerror());
-        }
+        let handle = os::open(&path)?;
         Ok(Library { handle, path })
     }
 
@@ -160,7 +156,7 @@ impl Library {
         assert_eq!(size_of::<F>(), size_of::<*mut c_void>(), "F must be a function pointer");
         let c = CString::new(name).map_err(|e| e.to_string())?;
         // SAFETY: a live handle and a NUL-terminated name.
-        let p = unsafe { libc::dlsym(self.handle, c.as_ptr()) };
+        let p = unsafe { os::symbol(self.handle, &c) };
         if p.is_null() {
             return Err(format!("{name} is not exported by {}", self.path));
         }
@@ -171,20 +167,87 @@ impl Library {
 
 impl Drop for Library {
     fn drop(&mut self) {
-        // SAFETY: the handle came from dlopen and is closed once.
-        unsafe { libc::dlclose(self.handle) };
+        // SAFETY: the handle came from os::open and is closed once.
+        unsafe { os::close(self.handle) };
     }
 }
 
-/// The message of the last failed dl* call.
-fn dlerror() -> String {
-    // SAFETY: dlerror returns NULL or a NUL-terminated message.
-    let p = unsafe { libc::dlerror() };
-    if p.is_null() {
-        "dlopen failed".into()
-    } else {
-        // SAFETY: non-NULL, NUL-terminated, valid until the next dl* call.
-        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+#[cfg(unix)]
+mod os {
+    use super::*;
+
+    pub fn open(path: &str) -> Result<*mut c_void, String> {
+        let c = CString::new(path.as_bytes()).map_err(|e| e.to_string())?;
+        // SAFETY: a NUL-terminated path; RTLD_NOW resolves every symbol up front.
+        let handle = unsafe { libc::dlopen(c.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
+        if handle.is_null() { Err(dlerror()) } else { Ok(handle) }
+    }
+
+    /// # Safety
+    /// `handle` came from [`open`] and is not closed.
+    pub unsafe fn symbol(handle: *mut c_void, name: &CStr) -> *mut c_void {
+        // SAFETY: the caller's promise; a NUL-terminated name.
+        unsafe { libc::dlsym(handle, name.as_ptr()) }
+    }
+
+    /// # Safety
+    /// `handle` came from [`open`] and is closed once.
+    pub unsafe fn close(handle: *mut c_void) {
+        // SAFETY: the caller's promise.
+        unsafe { libc::dlclose(handle) };
+    }
+
+    /// The message of the last failed dl* call.
+    fn dlerror() -> String {
+        // SAFETY: dlerror returns NULL or a NUL-terminated message.
+        let p = unsafe { libc::dlerror() };
+        if p.is_null() {
+            "dlopen failed".into()
+        } else {
+            // SAFETY: non-NULL, NUL-terminated, valid until the next dl* call.
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
+    }
+}
+
+/// Windows: kernel32's loader, declared by hand (the host has no dependency beyond libc).
+#[cfg(windows)]
+mod os {
+    use super::*;
+
+    #[link(name = "kernel32")]
+    unsafe extern "system" {
+        fn LoadLibraryW(name: *const u16) -> *mut c_void;
+        fn GetProcAddress(module: *mut c_void, name: *const c_char) -> *mut c_void;
+        fn FreeLibrary(module: *mut c_void) -> c_int;
+        fn GetLastError() -> u32;
+    }
+
+    pub fn open(path: &str) -> Result<*mut c_void, String> {
+        let wide: Vec<u16> = path.encode_utf16().chain(std::iter::once(0)).collect();
+        // SAFETY: a NUL-terminated UTF-16 path.
+        let handle = unsafe { LoadLibraryW(wide.as_ptr()) };
+        if handle.is_null() {
+            // SAFETY: no other call in between.
+            let code = unsafe { GetLastError() };
+            Err(format!("LoadLibraryW({path}) failed: error {code}"))
+        } else {
+            Ok(handle)
+        }
+    }
+
+    /// # Safety
+    /// `handle` came from [`open`] and is not freed.
+    pub unsafe fn symbol(handle: *mut c_void, name: &CStr) -> *mut c_void {
+        // SAFETY: the caller's promise; a NUL-terminated name.
+        unsafe { GetProcAddress(handle, name.as_ptr()) }
+    }
+
+    /// # Safety
+    /// `handle` came from [`open`] and is freed once.
+    pub unsafe fn close(handle: *mut c_void) {
+        // SAFETY: the caller's promise.
+        unsafe { FreeLibrary(handle) };
     }
 }
 
@@ -196,10 +259,12 @@ mod tests {
     fn a_missing_library_or_symbol_is_named() {
         let e = Library::open("/nonexistent/libnothing.so").err().expect("no such library");
         assert!(e.contains("libnothing.so"), "{e}");
-        // The C library is open in every process and exports no fmi2 function.
-        let libc = Library::open("libc.so.6").expect("libc.so.6");
+        // The C library (kernel32 on Windows) is open in every process and exports no fmi2
+        // function.
+        let system = if cfg!(windows) { "kernel32.dll" } else { "libc.so.6" };
+        let lib = Library::open(system).expect(system);
         // SAFETY: no symbol is called.
-        let e = unsafe { Api::load(&libc) }.err().expect("libc is no FMU");
-        assert_eq!(e, "fmi2GetTypesPlatform is not exported by libc.so.6");
+        let e = unsafe { Api::load(&lib) }.err().expect("the C library is no FMU");
+        assert_eq!(e, format!("fmi2GetTypesPlatform is not exported by {system}"));
     }
 }
