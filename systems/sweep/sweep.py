@@ -49,7 +49,7 @@ STEP_SIZE = 0.01  # s
 METRICS = {
     "max_tension_n": "tensions.peak at the end of the run",
     "max_torque_nm": "largest |wire[i].motorTorque| over the communication points",
-    "all_feasible": "tensions.feasible at every communication point",
+    "all_feasible": "tensions.feasible at every communication point, and the run reached the stop time",
     "min_margin_n": "smallest tensions.margin over the communication points",
     "recommended_wire": "wire.recommended at the end of the run",
     "recommended_diameter_m": "wire.recommendedDiameter at the end of the run (0: none suffices)",
@@ -351,21 +351,24 @@ class Runner:
         n_steps = int(round((stop_time - START_TIME) / step_size))
         end = START_TIME
         for n in range(n_steps):
+            # FMPy's communication points, t_n = t0 + n h, and steps t_n+1 - t_n, so that a
+            # point's numbers equal `fmpy simulate` of it bit for bit.
             t = START_TIME + n * step_size
+            t_next = START_TIME + (n + 1) * step_size
             try:
-                doStep(currentCommunicationPoint=t, communicationStepSize=step_size)
+                doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
             except FMICallException as e:
                 row["error"] = self._fail(f"fmi2DoStep at t = {t!r} s", e)
                 if e.status != 2:  # fmi2Error or worse; after fmi2Discard the last good outputs are read
                     return row
                 break
-            end = START_TIME + (n + 1) * step_size
+            end = t_next
             sample()
         peak, peak_time, diameter = fmu.getReal(self.vr_final_r)
         row.update(
             max_tension_n=peak,
             max_torque_nm=max_torque,
-            all_feasible=feasible,
+            all_feasible=feasible and row["error"] is None,
             min_margin_n=min_margin,
             recommended_wire=fmu.getString(self.vr_final_s)[0].decode("utf-8"),
             recommended_diameter_m=diameter,
