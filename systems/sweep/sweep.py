@@ -510,7 +510,7 @@ def sweep(
         parts = chunks(points, size)
         setup_s = time.perf_counter() - t0
         t1 = time.perf_counter()
-        data = client.scatter(fmu_bytes, broadcast=True)
+        data = client.scatter(fmu_bytes, broadcast=True, direct=False)  # through the scheduler: workers need not be reachable from here
         futures = {
             client.submit(run_chunk, data, part, grid.stop_time, grid.step_size, pure=False): part for part in parts
         }
