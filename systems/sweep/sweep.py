@@ -254,6 +254,9 @@ class Runner:
             fmi2CallbackFreeMemoryTYPE,
             fmi2CallbackFunctions,
             fmi2CallbackLoggerTYPE,
+            fmi2Boolean,
+            fmi2Real,
+            fmi2ValueReference,
         )
         from fmpy import calloc, free
 
@@ -290,6 +293,10 @@ class Runner:
         self.vr_sampled = vr(SAMPLED_REALS)
         self.vr_feasible = vr(SAMPLED_BOOLEANS)
         self.vr_final_r, self.vr_final_i, self.vr_final_s = vr(FINAL_REALS), vr(FINAL_INTEGERS), vr(FINAL_STRINGS)
+        self._vr_s = (fmi2ValueReference * len(self.vr_sampled))(*self.vr_sampled)
+        self._val_s = (fmi2Real * len(self.vr_sampled))()
+        self._vr_f = (fmi2ValueReference * 1)(*self.vr_feasible)
+        self._val_f = (fmi2Boolean * 1)()
 
     def set(self, name: str, value) -> None:
         v = self.vars[name]
@@ -335,17 +342,23 @@ class Runner:
             return row
 
         max_torque, min_margin, min_freq, feasible = 0.0, math.inf, math.inf, True
-        getReal, getBoolean, doStep = fmu.getReal, fmu.getBoolean, fmu.doStep
-        vr_s, vr_f = self.vr_sampled, self.vr_feasible
+        # fmi2GetReal/GetBoolean into arrays allocated once (FMPy's getReal builds two
+        # ctypes arrays per call, which costs more than the FMU's step)
+        c, do_step = fmu.component, fmu.fmi2DoStep
+        get_real, get_bool = fmu.fmi2GetReal, fmu.fmi2GetBoolean
+        vr_s, val_s, n_s = self._vr_s, self._val_s, len(self._val_s)
+        vr_f, val_f = self._vr_f, self._val_f
         w = WIRES
 
         def sample():
             nonlocal max_torque, min_margin, min_freq, feasible
-            r = getReal(vr_s)
+            get_real(c, vr_s, n_s, val_s)
+            r = val_s[:]
             max_torque = max(max_torque, max(abs(x) for x in r[w : 2 * w]))
             min_margin = min(min_margin, r[2 * w])
             min_freq = min(min_freq, r[2 * w + 1])
-            feasible = feasible and bool(getBoolean(vr_f)[0])
+            get_bool(c, vr_f, 1, val_f)
+            feasible = feasible and bool(val_f[0])
 
         sample()
         n_steps = int(round((stop_time - START_TIME) / step_size))
@@ -356,7 +369,7 @@ class Runner:
             t = START_TIME + n * step_size
             t_next = START_TIME + (n + 1) * step_size
             try:
-                doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
+                do_step(c, t, t_next - t, 1)  # noSetFMUStatePriorToCurrentPoint = fmi2True, as FMPy
             except FMICallException as e:
                 row["error"] = self._fail(f"fmi2DoStep at t = {t!r} s", e)
                 if e.status != 2:  # fmi2Error or worse; after fmi2Discard the last good outputs are read
