@@ -27,6 +27,7 @@ import argparse
 import csv
 import itertools
 import json
+import logging
 import math
 import os
 import sys
@@ -511,6 +512,7 @@ def sweep(
             processes=True,
             host="127.0.0.1",
             dashboard_address=None,
+            silence_logs=logging.CRITICAL,  # its shutdown chatter; a task's failure comes back with it
         )
         client = Client(cluster)
     try:
