@@ -282,13 +282,20 @@ class Runner:
         except Exception:
             pass
         self._callbacks = cb
-        self.fmu = FMU2Slave(
-            guid=self.md.guid,
-            unzipDirectory=unzipdir,
-            modelIdentifier=self.md.coSimulation.modelIdentifier,
-            instanceName=instance_name,
-        )
-        self.fmu.instantiate(callbacks=cb)
+        cwd = os.getcwd()
+        try:
+            self.fmu = FMU2Slave(
+                guid=self.md.guid,
+                unzipDirectory=unzipdir,
+                modelIdentifier=self.md.coSimulation.modelIdentifier,
+                instanceName=instance_name,
+            )
+            self.fmu.instantiate(callbacks=cb)
+        except Exception:
+            _restore_fmpy_logger()  # nothing will call close()
+            raise
+        finally:  # FMPy changes to the library's folder and stays there when loading fails
+            os.chdir(cwd)
         self.fresh = True
         vr = lambda names: [self.vars[n].valueReference for n in names]  # noqa: E731
         self.vr_sampled = vr(SAMPLED_REALS)
@@ -400,6 +407,28 @@ class Runner:
             self.fmu.freeInstance()
         except Exception:
             pass
+        _restore_fmpy_logger()
+
+
+def _restore_fmpy_logger() -> None:
+    """FMPy's native addLoggerProxy keeps the logger it was last given in one global of its
+    logging library, for every FMU of the process: once this runner's logger is freed, any
+    later FMU logging through FMPy's default callbacks would call freed memory. Point that
+    global back at FMPy's printer, kept alive on the fmpy.fmi2 module (this file's globals do
+    not outlive a task on a worker)."""
+    try:
+        from ctypes import byref
+
+        import fmpy.fmi2 as f2
+        from fmpy.logging import addLoggerProxy
+    except Exception:
+        return
+    printer = getattr(f2, "_cablecut_sweep_printer", None)
+    if printer is None:
+        printer = f2._cablecut_sweep_printer = f2.fmi2CallbackLoggerTYPE(f2.printLogMessage)
+    cb = f2.fmi2CallbackFunctions()  # a fresh struct each time: the proxy replaces its logger
+    cb.logger = printer
+    addLoggerProxy(byref(cb))
 
 
 def run_chunk(fmu_bytes: bytes, chunk: list[tuple[int, dict]], stop_time: float, step_size: float) -> dict:
@@ -503,8 +532,11 @@ def sweep(
     t0 = time.perf_counter()
     cluster = None
     if scheduler:
-        client = Client(scheduler)
-        client.wait_for_workers(1, timeout=120)
+        try:
+            client = Client(scheduler, timeout=30)
+            client.wait_for_workers(1, timeout=120)
+        except (OSError, TimeoutError) as e:
+            raise SystemExit(f"error: no scheduler with workers at {scheduler}: {e}") from None
     else:
         cluster = LocalCluster(
             n_workers=workers or os.cpu_count() or 1,
@@ -540,7 +572,10 @@ def sweep(
                 task_setup.append(res["setup_s"])
                 task_run.append(res["run_s"])
             else:  # the task itself was lost (a crashed worker, ...): its points say so
-                err = f"task failed: {fut.exception()!r}"
+                try:
+                    err = f"task failed: {fut.exception()!r}"
+                except Exception as e:  # cancelled: there is no exception to fetch
+                    err = f"task failed: {fut.status} ({e!r})"
                 got = {i: {**{k: None for k in list(METRICS) + TRAILER}, "error": err} for i, _ in part}
             for i, values in part:
                 rows[i] = _result_row(i, values, got[i])

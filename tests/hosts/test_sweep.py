@@ -4,7 +4,8 @@ LocalCluster, in tasks of three points (so that points run after fmi2Reset, afte
 and after a refused one), is compared with the same points run one by one in this process by
 FMPy's own simulate_fmu (a fresh instance each, reductions here with numpy): equal bit for
 bit. Half of the points carry a cut width the FMU refuses: they are rows with the error, the
-others finish. A second sweep goes to a running scheduler through --scheduler."""
+others finish. A second sweep goes to a running scheduler through --scheduler; an FMU that
+cannot be loaded fails whole tasks, whose points are still rows."""
 
 import subprocess
 import sys
@@ -208,3 +209,24 @@ def test_bad_grids_are_refused_before_running(tmp_path, fmu_path):
         r = subprocess.run([sys.executable, str(SCRIPT), "--grid", str(grid), "--out", str(tmp_path / "o"),
                             "--fmu", fmu_path], capture_output=True, text=True, timeout=60)
         assert r.returncode == 2 and expect in r.stderr, (text, r.stderr)
+
+
+def test_a_failed_task_is_rows_with_its_error(tmp_path, fmu_path):
+    """An FMU whose library cannot be loaded fails every task as a whole: each point is still
+    a row, with the task's error."""
+    import zipfile
+
+    bad = tmp_path / "Broken.fmu"
+    with zipfile.ZipFile(fmu_path) as src, zipfile.ZipFile(bad, "w") as dst:
+        for item in src.infolist():
+            data = src.read(item)
+            dst.writestr(item, b"not a library" if item.filename.endswith(".so") else data)
+    grid = tmp_path / "grid.toml"
+    grid.write_text('[parameters]\n"cut.depth" = [0.0005, 0.001, 0.0015]\n')
+    run_cli("--grid", grid, "--workers", 1, "--chunk", 2, "--out", tmp_path / "out", "--fmu", bad, "--quiet",
+            "--no-plot")
+    rows = sweep.read_csv(tmp_path / "out" / "results.csv")
+    assert [r["point"] for r in rows] == ["0", "1", "2"]
+    for r in rows:
+        assert r["error"].startswith("task failed:") and "Failed to load shared library" in r["error"], r["error"]
+        assert r["max_tension_n"] == ""
