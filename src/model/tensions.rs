@@ -305,8 +305,13 @@ pub fn solve_objective<const N: usize>(
     infeasible: Infeasible,
     rho: f64,
 ) -> Result<TensionSolution<N>, SolveError> {
+    // Least-norm returns solve_with's result as it is: re-wrapping it (`Ok(s)`) copied the
+    // whole solution twice per step (+96 Ir on the model step).
+    if objective == Objective::LeastNorm {
+        return solve_with(j, w, limits, infeasible, rho);
+    }
     let s = solve_with(j, w, limits, infeasible, rho)?;
-    if objective == Objective::LeastNorm || !s.feasible {
+    if !s.feasible {
         return Ok(s);
     }
     optimize(j, w, limits, objective, s)
