@@ -20,10 +20,12 @@ use cablecut::model::capacity::capacity;
 use cablecut::model::math::{Jacobian, Vec2, Wrench};
 use cablecut::model::tensions::TensionLimits;
 use cablecut::model::workspace::{StaticCut, grid};
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, ZeroConeT};
 use criterion::{Criterion, criterion_group, criterion_main};
 use rayon::prelude::*;
+
+#[path = "common/capacity_lp.rs"]
+mod capacity_lp;
+use capacity_lp::{Lp, clarabel_capacity};
 
 const EIGHT: &str = r#"
 [machine]
@@ -31,35 +33,12 @@ anchors = [[-1, -0.75], [1, -0.75], [1, 0.75], [-1, 0.75], [0, -0.75], [0, 0.75]
 attachment_angles_deg = [225, 315, 45, 135, 270, 90, 180, 0]
 "#;
 
-fn clarabel_capacity<const N: usize>(j: &Jacobian<N>, w0: &Wrench, w1: &Wrench, lim: &TensionLimits) -> Option<f64> {
-    let t = lim.max;
-    let n1 = N + 1;
-    let mut rows: Vec<Vec<f64>> =
-        (0..3).map(|r| (0..n1).map(|c| if c < N { j[(c, r)] } else { -w1[r] / t }).collect()).collect();
-    let mut b: Vec<f64> = (0..3).map(|r| w0[r] / t).collect();
-    for i in 0..N {
-        rows.push((0..n1).map(|c| if c == i { 1.0 } else { 0.0 }).collect());
-        b.push(1.0);
-        rows.push((0..n1).map(|c| if c == i { -1.0 } else { 0.0 }).collect());
-        b.push(-lim.min / t);
+/// Clarabel's capacity, where it solves (the bench's tolerance: 1e-10).
+fn clarabel<const N: usize>(j: &Jacobian<N>, w0: &Wrench, w1: &Wrench, lim: &TensionLimits) -> Option<f64> {
+    match clarabel_capacity(j, w0, w1, lim, 1.0, 1e-10) {
+        Lp::Optimal(s) => Some(s),
+        _ => None,
     }
-    rows.push((0..n1).map(|c| if c == N { -1.0 } else { 0.0 }).collect());
-    b.push(0.0);
-    let a = CscMatrix::from(&rows);
-    let p = CscMatrix::zeros((n1, n1));
-    let mut q = vec![0.0; n1];
-    q[N] = -1.0;
-    let cones = [ZeroConeT(3), NonnegativeConeT(2 * N + 1)];
-    let settings = DefaultSettings {
-        verbose: false,
-        tol_gap_abs: 1e-10,
-        tol_gap_rel: 1e-10,
-        tol_feas: 1e-10,
-        ..DefaultSettings::default()
-    };
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).unwrap();
-    solver.solve();
-    matches!(solver.solution.status, SolverStatus::Solved | SolverStatus::AlmostSolved).then(|| solver.solution.x[N])
 }
 
 fn group<const N: usize>(c: &mut Criterion, scenario: &Scenario) {
@@ -73,7 +52,7 @@ fn group<const N: usize>(c: &mut Criterion, scenario: &Scenario) {
     let (mut compared, mut worst) = (0, 0.0f64);
     for j in jacobians.iter().step_by(jacobians.len() / 400) {
         let ours = capacity(j, &cut.w0, &cut.w1, &lim).unwrap();
-        if let (Some(s), true) = (clarabel_capacity(j, &cut.w0, &cut.w1, &lim), ours.rest_feasible()) {
+        if let (Some(s), true) = (clarabel(j, &cut.w0, &cut.w1, &lim), ours.rest_feasible()) {
             let d = (ours.capacity() - s).abs() / s.max(1.0);
             assert!(d < 1e-6, "n = {N}: capacity {} vs Clarabel {s}", ours.capacity());
             worst = worst.max(d);
@@ -108,7 +87,7 @@ fn group<const N: usize>(c: &mut Criterion, scenario: &Scenario) {
     g.bench_function("clarabel_capacity", |b| {
         let mut k = 0;
         b.iter(|| {
-            let r = clarabel_capacity(black_box(&jacobians[k]), &cut.w0, &cut.w1, &lim);
+            let r = clarabel(black_box(&jacobians[k]), &cut.w0, &cut.w1, &lim);
             k = (k + 1) % jacobians.len();
             r
         })

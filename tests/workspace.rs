@@ -2,6 +2,8 @@
 //! against independent derivations: Clarabel as an LP over (τ, s), bisection on the feasible
 //! solve, eq. (25) as the simulation computes it, and the paper's run.
 
+#[path = "../benches/common/capacity_lp.rs"]
+mod capacity_lp;
 mod common;
 
 use cablecut::model::capacity::capacity;
@@ -9,58 +11,8 @@ use cablecut::model::math::{Jacobian, Vec2, Wrench};
 use cablecut::model::tensions::{TensionLimits, solve};
 use cablecut::model::workspace::{StaticCut, contact_direction, grid};
 use cablecut::model::{Scenario, Simulation};
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::*;
+use capacity_lp::{Lp, clarabel_capacity};
 use common::{PAPER_ENERGY, Rng, cases, random_machine, random_pose, random_wrench};
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Lp {
-    /// The optimal s.
-    Optimal(f64),
-    /// No s ≥ 0 is feasible.
-    Infeasible,
-    /// s is unbounded.
-    Unbounded,
-    Unknown(SolverStatus),
-}
-
-/// Clarabel LP: max `sign`·s s.t. Jᵀτ = w0 + s w1, τ_min ≤ τ ≤ τ_max, s ≥ 0 (τ in units of τ_max).
-fn clarabel_capacity<const N: usize>(j: &Jacobian<N>, w0: &Wrench, w1: &Wrench, lim: &TensionLimits, sign: f64) -> Lp {
-    let t = lim.max;
-    let n1 = N + 1;
-    let mut rows: Vec<Vec<f64>> =
-        (0..3).map(|r| (0..n1).map(|c| if c < N { j[(c, r)] } else { -w1[r] / t }).collect()).collect();
-    let mut b: Vec<f64> = (0..3).map(|r| w0[r] / t).collect();
-    for i in 0..N {
-        rows.push((0..n1).map(|c| if c == i { 1.0 } else { 0.0 }).collect());
-        b.push(1.0);
-        rows.push((0..n1).map(|c| if c == i { -1.0 } else { 0.0 }).collect());
-        b.push(-lim.min / t);
-    }
-    rows.push((0..n1).map(|c| if c == N { -1.0 } else { 0.0 }).collect());
-    b.push(0.0);
-    let a = CscMatrix::from(&rows);
-    let p = CscMatrix::zeros((n1, n1));
-    let mut q = vec![0.0; n1];
-    q[N] = -sign;
-    let cones = [ZeroConeT(3), NonnegativeConeT(2 * N + 1)];
-    let settings = DefaultSettings {
-        verbose: false,
-        tol_gap_abs: 1e-11,
-        tol_gap_rel: 1e-11,
-        tol_feas: 1e-11,
-        max_iter: 400,
-        ..DefaultSettings::default()
-    };
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).unwrap();
-    solver.solve();
-    match solver.solution.status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved => Lp::Optimal(solver.solution.x[N]),
-        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => Lp::Infeasible,
-        SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => Lp::Unbounded,
-        st => Lp::Unknown(st),
-    }
-}
 
 fn feasible<const N: usize>(j: &Jacobian<N>, w: &Wrench, lim: &TensionLimits) -> bool {
     solve(j, w, lim).unwrap().feasible
@@ -121,7 +73,8 @@ fn against_clarabel<const N: usize>(seed: u64, count: usize) -> Tally {
             );
             t.borderline += 1;
         }
-        let (top, bottom) = (clarabel_capacity(&j, &w0, &w1, &lim, 1.0), clarabel_capacity(&j, &w0, &w1, &lim, -1.0));
+        let (top, bottom) =
+            (clarabel_capacity(&j, &w0, &w1, &lim, 1.0, 1e-11), clarabel_capacity(&j, &w0, &w1, &lim, -1.0, 1e-11));
         match (top, bottom, ours.range) {
             (Lp::Optimal(hi), Lp::Optimal(lo), Some((a, b))) => {
                 let d = close(b, hi, 1e-6).max(close(a, lo, 1e-6));

@@ -187,40 +187,10 @@ impl Drop for Fmu {
 #[allow(unused_imports)]
 pub use fmi2_host::conformance::assert_same_run;
 
-/// FNV-1a 64, the checksum of the serialized state format (src/fmi2/snapshot.rs).
-pub fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
-}
-
-/// Byte offset of the payload in serialized state bytes (after magic, version, GUID, length).
-pub fn payload_offset(bytes: &[u8]) -> usize {
-    let n = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
-    16 + n + 8
-}
-
-/// Recomputes the trailing checksum (and the payload length field) after an edit, so that
-/// a crafted state passes the integrity check and reaches the semantic checks.
-pub fn reseal(bytes: &mut [u8]) {
-    let n = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
-    let body_len = bytes.len() - 8;
-    let payload_len = (body_len - (16 + n + 8)) as u64;
-    bytes[16 + n..16 + n + 8].copy_from_slice(&payload_len.to_le_bytes());
-    let sum = fnv1a(&bytes[..body_len]);
-    bytes[body_len..].copy_from_slice(&sum.to_le_bytes());
-}
-
-/// State-machine bits as in src/fmi2/masks.rs.
-pub mod fsm {
-    pub const INSTANTIATED: u16 = 1 << 0;
-    pub const INITIALIZATION_MODE: u16 = 1 << 1;
-    pub const STEP_COMPLETE: u16 = 1 << 2;
-    pub const STEP_IN_PROGRESS: u16 = 1 << 3;
-    pub const STEP_FAILED: u16 = 1 << 4;
-    pub const STEP_CANCELED: u16 = 1 << 5;
-    pub const TERMINATED: u16 = 1 << 6;
-    pub const ERROR: u16 = 1 << 7;
-    pub const FATAL: u16 = 1 << 8;
-}
+/// The serialized-state helpers and state-machine bits of the conformance suite. Not every
+/// test that includes this module uses each of them.
+#[allow(unused_imports)]
+pub use fmi2_host::conformance::{fsm, payload_offset, reseal};
 
 impl Fmu {
     /// The instance's state-machine state, read from its serialized FMU state (the first
