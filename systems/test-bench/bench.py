@@ -129,6 +129,11 @@ def _fmt(v: float) -> str:
     return repr(float(v))
 
 
+def _literal(ty: str, value) -> str:
+    """A parameter's value as the OSP, SSV and container files write it."""
+    return str(value).lower() if ty == "Boolean" else _fmt(value) if ty == "Real" else str(value)
+
+
 def osp_system_structure() -> str:
     out = ['<?xml version="1.0" encoding="UTF-8"?>', f"<!-- {HEADER} -->"]
     out.append('<OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">')
@@ -144,8 +149,9 @@ def osp_system_structure() -> str:
         out.append(f'        <Simulator name="{f}" source="{f}.fmu" stepSize="{_fmt(STEP)}">')
         out.append("            <InitialValues>")
         for _, name, ty, value in params:
-            v = str(value).lower() if ty == "Boolean" else _fmt(value) if ty == "Real" else str(value)
-            out.append(f"                <InitialValue variable={quoteattr(name)}><{ty} value=\"{v}\"/></InitialValue>")
+            out.append(
+                f"                <InitialValue variable={quoteattr(name)}><{ty} value=\"{_literal(ty, value)}\"/></InitialValue>"
+            )
         out.append("            </InitialValues>")
         out.append("        </Simulator>")
     out.append("    </Simulators>")
@@ -187,8 +193,9 @@ def system_structure_ssd() -> str:
             out.append(f'              <ssv:ParameterSet version="1.0" name="{PARAMETER_SET}">')
             out.append("                <ssv:Parameters>")
             for _, name, ty, value in params:
-                v = str(value).lower() if ty == "Boolean" else _fmt(value) if ty == "Real" else str(value)
-                out.append(f"                  <ssv:Parameter name={quoteattr(name)}><ssv:{ty} value=\"{v}\"/></ssv:Parameter>")
+                out.append(
+                    f"                  <ssv:Parameter name={quoteattr(name)}><ssv:{ty} value=\"{_literal(ty, value)}\"/></ssv:Parameter>"
+                )
             out.append("                </ssv:Parameters>")
             out.append("              </ssv:ParameterSet>")
             out.append("            </ssd:ParameterValues>")
@@ -223,7 +230,7 @@ def container_json() -> str:
         "auto_parameter": False,
         "fmu": [f"{f}.fmu" for f in FMUS],
         "link": [[f"{a}.fmu", o, f"{b}.fmu", i] for a, o, b, i in CONNECTIONS],
-        "start": [[f"{f}.fmu", name, str(value).lower() if ty == "Boolean" else str(value)] for f, name, ty, value in PARAMETERS],
+        "start": [[f"{f}.fmu", name, _literal(ty, value)] for f, name, ty, value in PARAMETERS],
         "output": [[f"{f}.fmu", name, f"{f}.{name}"] for f in FMUS for name in outputs_of(f)],
     }
     return json.dumps(data, indent=2) + "\n"
