@@ -176,7 +176,7 @@ fn tame_op() -> impl Strategy<Value = Op> {
         2 => (t(), slot()).prop_map(|(t, slot)| Op::Deserialize { t, slot, bytes: Bytes::Last, null: false }),
         2 => (t(), slot()).prop_map(|(t, slot)| Op::SetState { t, slot }),
         1 => (t(), slot()).prop_map(|(t, slot)| Op::FreeState { t, slot, null: false }),
-        1 => Just(Op::Instantiate { b: true, name: Name::Valid, fmu_type: FmuType::CoSimulation, guid: Guid::Valid, callbacks: Callbacks::Logger, resource: false, visible: false, logging_on: false }),
+        1 => Just(Op::instantiate(true, false)),
     ]
 }
 

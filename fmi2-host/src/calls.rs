@@ -469,6 +469,23 @@ pub enum Op {
     },
 }
 
+impl Op {
+    /// A valid fmi2Instantiate into slot A (`b` false) or B: Co-Simulation, the right GUID,
+    /// the host's logger, no resource location, not visible.
+    pub fn instantiate(b: bool, logging_on: bool) -> Op {
+        Op::Instantiate {
+            b,
+            name: Name::Valid,
+            fmu_type: FmuType::CoSimulation,
+            guid: Guid::Valid,
+            callbacks: Callbacks::Logger,
+            resource: false,
+            visible: false,
+            logging_on,
+        }
+    }
+}
+
 /// A whole call_sequence input.
 #[cfg_attr(feature = "arbitrary", derive(arbitrary::Arbitrary))]
 #[derive(Clone, Debug)]
@@ -694,16 +711,7 @@ impl<'a, M: Model> Host<'a, M> {
             Prelude::Initialized { logging_on } => (logging_on, true, 0),
             Prelude::Stepped { steps, logging_on } => (logging_on, true, steps),
         };
-        self.apply(&Op::Instantiate {
-            b: false,
-            name: Name::Valid,
-            fmu_type: FmuType::CoSimulation,
-            guid: Guid::Valid,
-            callbacks: Callbacks::Logger,
-            resource: false,
-            visible: false,
-            logging_on,
-        });
+        self.apply(&Op::instantiate(false, logging_on));
         if !init {
             return;
         }

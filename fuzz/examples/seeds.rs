@@ -224,16 +224,7 @@ fn seeds() -> Vec<(&'static str, Sequence)> {
     let (a, b) = (Target::A, Target::B);
     let h = Real::Bits(0.01);
     let ms = Real::Bits(1e-3);
-    let new_b = Instantiate {
-        b: true,
-        name: Name::Valid,
-        fmu_type: FmuType::CoSimulation,
-        guid: Guid::Valid,
-        callbacks: Callbacks::Logger,
-        resource: false,
-        visible: false,
-        logging_on: true,
-    };
+    let new_b = Op::instantiate(true, true);
     vec![
         (
             // Steps into the cut, saves the state as bytes, edits a byte of them (resealed),
