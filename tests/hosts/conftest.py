@@ -45,12 +45,17 @@ def fmu_path() -> str:
             "build it with `cargo run --release -p fmu` or set CABLECUT_FMU",
             pytrace=False,
         )
+    return checked_package(path, "CableCut", REPO / "modelDescription" / "modelDescription.xml")
+
+
+def checked_package(path: Path, identifier: str, committed: Path) -> str:
+    """`path` as a string, once it holds the XML and the linux64 library and its XML is the
+    committed one (packaged from this tree)."""
     with zipfile.ZipFile(path) as z:
         names = set(z.namelist())
-        for needed in ("modelDescription.xml", "binaries/linux64/CableCut.so"):
+        for needed in ("modelDescription.xml", f"binaries/linux64/{identifier}.so"):
             assert needed in names, f"{path} lacks {needed}"
         packaged = z.read("modelDescription.xml")
-    committed = REPO / "modelDescription" / "modelDescription.xml"
     assert packaged == committed.read_bytes(), (
         f"{path} is stale: its modelDescription.xml differs from {committed}; rebuild the FMU"
     )
@@ -104,13 +109,7 @@ def packaged_fmu(identifier: str, committed: Path) -> str:
     path = fmu_dir() / f"{identifier}.fmu"
     if not path.is_file():
         pytest.fail(f"{path} not found; build it with `cargo run --release -p fmu`", pytrace=False)
-    with zipfile.ZipFile(path) as z:
-        names = set(z.namelist())
-        for needed in ("modelDescription.xml", f"binaries/linux64/{identifier}.so"):
-            assert needed in names, f"{path} lacks {needed}"
-        packaged = z.read("modelDescription.xml")
-    assert packaged == committed.read_bytes(), f"{path} is stale: its modelDescription.xml differs from {committed}"
-    return str(path)
+    return checked_package(path, identifier, committed)
 
 
 @pytest.fixture(scope="session", params=sorted(PARTNERS))
