@@ -109,7 +109,15 @@ pub struct Feedback<const N: usize> {
 #[inline]
 #[allow(clippy::eq_op)]
 fn finite(values: &[f64]) -> bool {
-    values.iter().fold(0.0, |acc, v| acc + (v - v)) == 0.0
+    finite_all(&[values], &[])
+}
+
+/// [`finite`] over every slice of `a` and `b`, with one comparison.
+#[inline(always)]
+#[allow(clippy::eq_op)]
+fn finite_all(a: &[&[f64]], b: &[&[f64]]) -> bool {
+    let sum = |s: &[&[f64]]| s.iter().fold(0.0, |acc, v| v.iter().fold(acc, |acc, v| acc + (v - v)));
+    sum(a) + sum(b) == 0.0
 }
 
 /// The largest tension seen.
@@ -273,9 +281,6 @@ impl<const N: usize> Simulation<N> {
             }
         };
         let torques = dynamics::motor_torques(&p.machine, &solution.tensions, &spool_speeds, &spool_accels);
-        if !(finite(solution.tensions.as_slice()) && finite(torques.as_slice())) {
-            return Err(ModelError::NonFiniteResult { t, what: "a wire tension or motor torque" });
-        }
         let unbalanced = match &self.feedback.drive_torques {
             // Jᵀτ − w: what bounded infeasible tensions leave unbalanced (zero otherwise).
             None => Wrench::zeros() - solution.unbalanced,
@@ -288,16 +293,22 @@ impl<const N: usize> Simulation<N> {
             sol.interval.map_or(0.0, |i| i.0.max(-f64::MAX)),
             sol.interval.map_or(0.0, |i| i.1.min(f64::MAX)),
         ];
-        if !(finite(&diagnostics)
-            && finite(&sol.lambda)
-            && finite(spool_accels.as_slice())
-            && finite(spool_angles.as_slice())
-            && finite(unbalanced.as_slice()))
-        {
-            return Err(ModelError::NonFiniteResult {
-                t,
-                what: "a tension diagnostic, spool quantity or unbalanced wrench",
-            });
+        // One test for all of them (a sum of x − x), the message chosen only on failure.
+        let primary = [solution.tensions.as_slice(), torques.as_slice()];
+        let secondary = [
+            &diagnostics[..],
+            &sol.lambda[..N - 3],
+            spool_accels.as_slice(),
+            spool_angles.as_slice(),
+            unbalanced.as_slice(),
+        ];
+        if !finite_all(&primary, &secondary) {
+            let what = if finite_all(&primary, &[]) {
+                "a tension diagnostic, spool quantity or unbalanced wrench"
+            } else {
+                "a wire tension or motor torque"
+            };
+            return Err(ModelError::NonFiniteResult { t, what });
         }
         let (wire, &tension) =
             solution.tensions.iter().enumerate().fold((0, &f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
@@ -428,5 +439,24 @@ impl Simulation<4> {
     /// The paper's Section 3 scenario.
     pub fn paper() -> Self {
         Self::new(Scenario::default().params().expect("the default scenario is valid (tested)"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{finite, finite_all};
+
+    #[test]
+    fn one_sum_finds_any_non_finite_value_in_either_group() {
+        let ok: &[f64] = &[1.0, -2.5e300, 0.0, f64::MIN_POSITIVE];
+        assert!(finite(ok) && finite_all(&[ok, ok], &[ok]));
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let b: &[f64] = &[3.0, bad];
+            assert!(!finite(b));
+            assert!(!finite_all(&[ok, b], &[ok]), "{bad} in the first group");
+            assert!(!finite_all(&[ok], &[ok, b]), "{bad} in the second group");
+        }
+        // +∞ and −∞ in different slices do not cancel: ∞ − ∞ is NaN in each term.
+        assert!(!finite_all(&[&[f64::INFINITY]], &[&[f64::NEG_INFINITY]]));
     }
 }
