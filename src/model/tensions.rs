@@ -369,7 +369,7 @@ fn optimize<const N: usize>(
             return Ok(ln);
         };
         let (vertex, target) = face;
-        let mut ldp = Ldp::new(r);
+        let mut ldp = Ldp::<N, MAX_CONS>::new(r);
         for k in 0..N {
             let row: [f64; MAX_WIRES] = std::array::from_fn(|c| if c < r { basis[c][k] } else { 0.0 });
             ldp.push(&row[..r], target.min - tau_p[k]);
@@ -589,7 +589,7 @@ fn finish<const N: usize, const BALANCE: bool>(
             lambda[0] = 0f64.max(lo).min(hi);
         }
     } else {
-        let mut ldp = Ldp::new(r);
+        let mut ldp = Ldp::<N, MAX_CONS>::new(r);
         for k in 0..N {
             let row: [f64; MAX_WIRES] = std::array::from_fn(|c| if c < r { basis[c][k] } else { 0.0 });
             ldp.push(&row[..r], limits.min - tau_p[k]);
@@ -678,7 +678,7 @@ fn closest<const N: usize>(
     let finite_or_zero = |x: f64| if x.is_finite() { x.abs() } else { 0.0 };
     let scale = tau_p.amax().max(finite_or_zero(limits.max)).max(finite_or_zero(limits.min)).max(1.0);
     let sq = CLOSEST_NORM_WEIGHT.sqrt();
-    let mut ldp = Ldp::new(r + N);
+    let mut ldp = Ldp::<MAX_DIM, MAX_CONS>::new(r + N);
     // Variables y = (μ, s) with λ = μ·scale/√ε: ½‖y‖² = ½(ε‖λ/scale‖² + ‖s‖²), s_i ≥ violation_i.
     for k in 0..N {
         let mut row = [0.0; MAX_DIM];
@@ -1154,41 +1154,50 @@ fn bvls<const N: usize>(a: &[V3; N], b: &V3, lim: &TensionLimits) -> Option<PerW
 /// Weight ε of ‖λ‖² against the squared violation when no feasible tension exists.
 pub const CLOSEST_NORM_WEIGHT: f64 = 1e-8;
 
-/// Least-distance problem min ½‖x‖² subject to a_jᵀ x ≥ b_j, on a fixed-size workspace.
-struct Ldp {
+/// Least-distance problem min ½‖x‖² subject to a_jᵀ x ≥ b_j, on a fixed-size workspace of
+/// at most `D` unknowns and `M` constraints. The workspace is sized by the caller (`D` = n for
+/// λ, which has r = n − 3 entries): it is set to zero on every solve, and the hot solve for
+/// six wires spent more than half its time clearing a workspace sized for the largest problem.
+struct Ldp<const D: usize, const M: usize> {
     dim: usize,
     m: usize,
-    a: [[f64; MAX_DIM]; MAX_CONS],
-    b: [f64; MAX_CONS],
+    a: [[f64; D]; M],
+    b: [f64; M],
+    /// ‖a_j‖ (at least the smallest positive normal), for the distances of violated rows.
+    norm: [f64; M],
 }
 
-impl Ldp {
+impl<const D: usize, const M: usize> Ldp<D, M> {
     fn new(dim: usize) -> Self {
-        Self { dim, m: 0, a: [[0.0; MAX_DIM]; MAX_CONS], b: [0.0; MAX_CONS] }
+        debug_assert!(dim <= D);
+        Self { dim, m: 0, a: [[0.0; D]; M], b: [0.0; M], norm: [0.0; M] }
     }
 
     fn push(&mut self, a: &[f64], b: f64) {
-        self.a[self.m][..a.len()].copy_from_slice(a);
+        let row = &mut self.a[self.m];
+        row[..a.len()].copy_from_slice(a);
+        self.norm[self.m] = (0..self.dim).map(|i| row[i] * row[i]).sum::<f64>().sqrt().max(f64::MIN_POSITIVE);
         self.b[self.m] = b;
         self.m += 1;
     }
 
-    fn dot(&self, j: usize, x: &[f64; MAX_DIM]) -> f64 {
+    fn dot(&self, j: usize, x: &[f64; D]) -> f64 {
         (0..self.dim).map(|i| self.a[j][i] * x[i]).sum()
     }
 
     /// Goldfarb–Idnani dual active set with H = I, started at the unconstrained minimum
     /// x = 0. `Ok(None)`: the constraints are inconsistent.
-    fn solve(&self) -> Result<Option<[f64; MAX_DIM]>, SolveError> {
+    fn solve(&self) -> Result<Option<[f64; D]>, SolveError> {
         let dim = self.dim;
         // Infinite b (a bound that is absent) is always met and must not set the tolerance.
         let scale = self.b[..self.m].iter().filter(|b| b.is_finite()).fold(1.0f64, |s, b| s.max(b.abs()));
         let tol = 1e-12 * scale;
-        let mut x = [0.0; MAX_DIM];
-        let mut active = [0usize; MAX_DIM];
-        let mut u = [0.0; MAX_DIM]; // multipliers of the active constraints
+        let mut x = [0.0; D];
+        let mut active = [0usize; D];
+        let mut is_active = [false; M];
+        let mut u = [0.0; D]; // multipliers of the active constraints
         let mut q = 0usize;
-        let mut basis = Basis::default();
+        let mut basis = Basis::<D>::new();
         let max_iter = 10 * (self.m + dim) + 50;
         let mut iter = 0;
         loop {
@@ -1196,11 +1205,10 @@ impl Ldp {
             let mut p = usize::MAX;
             let mut worst = -tol;
             for j in 0..self.m {
-                if active[..q].contains(&j) {
+                if is_active[j] {
                     continue;
                 }
-                let norm = (0..dim).map(|i| self.a[j][i] * self.a[j][i]).sum::<f64>().sqrt().max(f64::MIN_POSITIVE);
-                let s = (self.dot(j, &x) - self.b[j]) / norm;
+                let s = (self.dot(j, &x) - self.b[j]) / self.norm[j];
                 if s < worst {
                     worst = s;
                     p = j;
@@ -1248,40 +1256,44 @@ impl Ldp {
                 up += t;
                 if full_step && t2 <= t1 {
                     active[q] = p;
+                    is_active[p] = true;
                     u[q] = up;
                     q += 1;
-                    basis.rebuild(&self.a, &active[..q], dim);
+                    // The new normal is orthogonalized against the basis as it is.
+                    basis.rebuild_from(&self.a, &active[..q], q - 1, dim);
                     break;
                 }
-                // Drop constraint l and try p again.
+                // Drop constraint l and try p again: the columns before l stay as they are.
+                is_active[active[l]] = false;
                 for i in l..q - 1 {
                     active[i] = active[i + 1];
                     u[i] = u[i + 1];
                 }
                 q -= 1;
-                basis.rebuild(&self.a, &active[..q], dim);
+                basis.rebuild_from(&self.a, &active[..q], l, dim);
             }
         }
     }
 }
 
 /// Orthonormal basis U of the active normals with N_A = U R, by Gram–Schmidt twice.
-struct Basis {
+struct Basis<const D: usize> {
     q: usize,
-    u: [[f64; MAX_DIM]; MAX_DIM],
-    r: [[f64; MAX_DIM]; MAX_DIM],
+    u: [[f64; D]; D],
+    r: [[f64; D]; D],
 }
 
-impl Default for Basis {
-    fn default() -> Self {
-        Self { q: 0, u: [[0.0; MAX_DIM]; MAX_DIM], r: [[0.0; MAX_DIM]; MAX_DIM] }
+impl<const D: usize> Basis<D> {
+    fn new() -> Self {
+        Self { q: 0, u: [[0.0; D]; D], r: [[0.0; D]; D] }
     }
-}
 
-impl Basis {
-    fn rebuild(&mut self, a: &[[f64; MAX_DIM]; MAX_CONS], active: &[usize], dim: usize) {
-        self.q = 0;
-        for (k, &j) in active.iter().enumerate() {
+    /// Columns `from..` of U and R for the active normals `active` (columns before `from`
+    /// are those of `active[..from]` already: each column depends only on the ones before
+    /// it, so this is the same, bit for bit, as building all of them).
+    fn rebuild_from<const M: usize>(&mut self, a: &[[f64; D]; M], active: &[usize], from: usize, dim: usize) {
+        self.q = from;
+        for (k, &j) in active.iter().enumerate().skip(from) {
             let mut v = a[j];
             for c in 0..k {
                 self.r[c][k] = 0.0;
@@ -1305,9 +1317,9 @@ impl Basis {
     }
 
     /// z = (I − UUᵀ) n (primal direction) and R⁻¹ Uᵀ n (dual direction).
-    fn directions(&self, n: &[f64; MAX_DIM], dim: usize) -> ([f64; MAX_DIM], [f64; MAX_DIM]) {
+    fn directions(&self, n: &[f64; D], dim: usize) -> ([f64; D], [f64; D]) {
         let mut z = *n;
-        let mut d = [0.0; MAX_DIM];
+        let mut d = [0.0; D];
         for _ in 0..2 {
             for c in 0..self.q {
                 let dc: f64 = (0..dim).map(|i| self.u[c][i] * z[i]).sum();
@@ -1317,7 +1329,7 @@ impl Basis {
                 }
             }
         }
-        let mut rr = [0.0; MAX_DIM];
+        let mut rr = [0.0; D];
         for k in (0..self.q).rev() {
             let mut s = d[k];
             for c in k + 1..self.q {
