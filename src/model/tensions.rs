@@ -1165,12 +1165,15 @@ struct Ldp<const D: usize, const M: usize> {
     b: [f64; M],
     /// ‖a_j‖ (at least the smallest positive normal), for the distances of violated rows.
     norm: [f64; M],
+    /// max(1, |b_j|) over the finite b_j, which sets the tolerance: an infinite b (a bound
+    /// that is absent) is always met and must not set it.
+    scale: f64,
 }
 
 impl<const D: usize, const M: usize> Ldp<D, M> {
     fn new(dim: usize) -> Self {
         debug_assert!(dim <= D);
-        Self { dim, m: 0, a: [[0.0; D]; M], b: [0.0; M], norm: [0.0; M] }
+        Self { dim, m: 0, a: [[0.0; D]; M], b: [0.0; M], norm: [0.0; M], scale: 1.0 }
     }
 
     fn push(&mut self, a: &[f64], b: f64) {
@@ -1178,20 +1181,35 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
         row[..a.len()].copy_from_slice(a);
         self.norm[self.m] = (0..self.dim).map(|i| row[i] * row[i]).sum::<f64>().sqrt().max(f64::MIN_POSITIVE);
         self.b[self.m] = b;
+        if b.is_finite() {
+            self.scale = self.scale.max(b.abs());
+        }
         self.m += 1;
     }
 
-    fn dot(&self, j: usize, x: &[f64; D]) -> f64 {
-        (0..self.dim).map(|i| self.a[j][i] * x[i]).sum()
+    #[inline(always)]
+    fn dot(&self, j: usize, x: &[f64; D], dim: usize) -> f64 {
+        (0..dim).map(|i| self.a[j][i] * x[i]).sum()
     }
 
     /// Goldfarb–Idnani dual active set with H = I, started at the unconstrained minimum
     /// x = 0. `Ok(None)`: the constraints are inconsistent.
     fn solve(&self) -> Result<Option<[f64; D]>, SolveError> {
-        let dim = self.dim;
-        // Infinite b (a bound that is absent) is always met and must not set the tolerance.
-        let scale = self.b[..self.m].iter().filter(|b| b.is_finite()).fold(1.0f64, |s, b| s.max(b.abs()));
-        let tol = 1e-12 * scale;
+        // λ for five to eight wires with its dimension known at compile time (the loops
+        // unrolled, the same operations in the same order); larger problems as they come.
+        match self.dim {
+            2 if D <= MAX_WIRES => self.solve_in::<2>(),
+            3 if D <= MAX_WIRES => self.solve_in::<3>(),
+            4 if D <= MAX_WIRES => self.solve_in::<4>(),
+            5 if D <= MAX_WIRES => self.solve_in::<5>(),
+            _ => self.solve_in::<0>(),
+        }
+    }
+
+    /// [`Ldp::solve`] in dimension `K`, or `self.dim` for `K` = 0.
+    fn solve_in<const K: usize>(&self) -> Result<Option<[f64; D]>, SolveError> {
+        let dim = if K > 0 { K } else { self.dim };
+        let tol = 1e-12 * self.scale;
         let mut x = [0.0; D];
         let mut active = [0usize; D];
         let mut is_active = [false; M];
@@ -1208,7 +1226,7 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
                 if is_active[j] {
                     continue;
                 }
-                let s = (self.dot(j, &x) - self.b[j]) / self.norm[j];
+                let s = (self.dot(j, &x, dim) - self.b[j]) / self.norm[j];
                 if s < worst {
                     worst = s;
                     p = j;
@@ -1240,7 +1258,7 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
                         }
                     }
                 }
-                let t2 = if full_step { -(self.dot(p, &x) - self.b[p]) / zn } else { f64::INFINITY };
+                let t2 = if full_step { -(self.dot(p, &x, dim) - self.b[p]) / zn } else { f64::INFINITY };
                 if !full_step && l == usize::MAX {
                     return Ok(None);
                 }
@@ -1291,6 +1309,7 @@ impl<const D: usize> Basis<D> {
     /// Columns `from..` of U and R for the active normals `active` (columns before `from`
     /// are those of `active[..from]` already: each column depends only on the ones before
     /// it, so this is the same, bit for bit, as building all of them).
+    #[inline(always)]
     fn rebuild_from<const M: usize>(&mut self, a: &[[f64; D]; M], active: &[usize], from: usize, dim: usize) {
         self.q = from;
         for (k, &j) in active.iter().enumerate().skip(from) {
@@ -1317,6 +1336,7 @@ impl<const D: usize> Basis<D> {
     }
 
     /// z = (I − UUᵀ) n (primal direction) and R⁻¹ Uᵀ n (dual direction).
+    #[inline(always)]
     fn directions(&self, n: &[f64; D], dim: usize) -> ([f64; D], [f64; D]) {
         let mut z = *n;
         let mut d = [0.0; D];
