@@ -27,15 +27,30 @@ pub fn start_value<M: Model>(model: &M, v: &Variable<M::Key>) -> Option<String> 
     }
 }
 
-type W = Writer<Cursor<Vec<u8>>>;
+/// The XML writer of both versions' model descriptions (fmi3-export writes FMI 3.0's).
+pub type W = Writer<Cursor<Vec<u8>>>;
 
-fn start(w: &mut W, name: &str, attrs: &[(&str, &str)]) {
+/// A writer indenting by 2, after the XML declaration.
+pub fn writer() -> W {
+    let mut w = Writer::new_with_indent(Cursor::new(Vec::new()), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).expect("write to memory");
+    w
+}
+
+/// The text written, with a final newline.
+pub fn finish(w: W) -> String {
+    let mut xml = String::from_utf8(w.into_inner().into_inner()).expect("UTF-8");
+    xml.push('\n');
+    xml
+}
+
+pub fn start(w: &mut W, name: &str, attrs: &[(&str, &str)]) {
     w.write_event(Event::Start(BytesStart::new(name).with_attributes(attrs.iter().copied()))).expect("write to memory");
 }
-fn empty(w: &mut W, name: &str, attrs: &[(&str, &str)]) {
+pub fn empty(w: &mut W, name: &str, attrs: &[(&str, &str)]) {
     w.write_event(Event::Empty(BytesStart::new(name).with_attributes(attrs.iter().copied()))).expect("write to memory");
 }
-fn end(w: &mut W, name: &str) {
+pub fn end(w: &mut W, name: &str) {
     w.write_event(Event::End(BytesEnd::new(name))).expect("write to memory");
 }
 
@@ -90,8 +105,7 @@ pub fn check_table<M: Model>() -> Result<(), String> {
 fn model_description_with<M: Model>(guid: &str) -> String {
     let (info, vars): (&Info, _) = (M::info(), M::variables());
     let model = M::new();
-    let mut w = Writer::new_with_indent(Cursor::new(Vec::new()), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).expect("write to memory");
+    let mut w = writer();
     start(
         &mut w,
         "fmiModelDescription",
@@ -126,37 +140,7 @@ fn model_description_with<M: Model>(guid: &str) -> String {
         ],
     );
 
-    if !info.units.is_empty() {
-        start(&mut w, "UnitDefinitions", &[]);
-        for unit in info.units {
-            start(&mut w, "Unit", &[("name", unit.name)]);
-            let exps: Vec<(&str, String)> = unit.base.exponents().map(|(n, e)| (n, e.to_string())).collect();
-            let attrs: Vec<(&str, &str)> = exps.iter().map(|(n, e)| (*n, e.as_str())).collect();
-            empty(&mut w, "BaseUnit", &attrs);
-            for d in unit.display {
-                empty(&mut w, "DisplayUnit", &[("name", d.name), ("factor", &format!("{}", d.factor))]);
-            }
-            end(&mut w, "Unit");
-        }
-        end(&mut w, "UnitDefinitions");
-    }
-
-    start(&mut w, "LogCategories", &[]);
-    for (name, text) in CATEGORIES.iter().zip(info.log_categories) {
-        empty(&mut w, "Category", &[("name", name), ("description", text)]);
-    }
-    end(&mut w, "LogCategories");
-
-    let e = info.experiment;
-    empty(
-        &mut w,
-        "DefaultExperiment",
-        &[
-            ("startTime", &format!("{}", e.start)),
-            ("stopTime", &format!("{}", e.stop)),
-            ("stepSize", &format!("{}", e.step)),
-        ],
-    );
+    units_categories_experiment(&mut w, info, |text| text.to_owned());
 
     start(&mut w, "ModelVariables", &[]);
     for v in vars {
@@ -215,14 +199,53 @@ fn model_description_with<M: Model>(guid: &str) -> String {
     }
     end(&mut w, "ModelStructure");
     end(&mut w, "fmiModelDescription");
-    let mut xml = String::from_utf8(w.into_inner().into_inner()).expect("UTF-8");
-    xml.push('\n');
-    xml
+    finish(w)
+}
+
+/// `<UnitDefinitions>`, `<LogCategories>` (each description through `text`) and
+/// `<DefaultExperiment>`, which FMI 2.0 and 3.0 write alike, in schema order.
+pub fn units_categories_experiment(w: &mut W, info: &Info, text: impl Fn(&str) -> String) {
+    if !info.units.is_empty() {
+        start(w, "UnitDefinitions", &[]);
+        for unit in info.units {
+            start(w, "Unit", &[("name", unit.name)]);
+            let exps: Vec<(&str, String)> = unit.base.exponents().map(|(n, e)| (n, e.to_string())).collect();
+            let attrs: Vec<(&str, &str)> = exps.iter().map(|(n, e)| (*n, e.as_str())).collect();
+            empty(w, "BaseUnit", &attrs);
+            for d in unit.display {
+                empty(w, "DisplayUnit", &[("name", d.name), ("factor", &format!("{}", d.factor))]);
+            }
+            end(w, "Unit");
+        }
+        end(w, "UnitDefinitions");
+    }
+
+    start(w, "LogCategories", &[]);
+    for (name, description) in CATEGORIES.iter().zip(info.log_categories) {
+        empty(w, "Category", &[("name", name), ("description", &text(description))]);
+    }
+    end(w, "LogCategories");
+
+    let e = info.experiment;
+    empty(
+        w,
+        "DefaultExperiment",
+        &[
+            ("startTime", &format!("{}", e.start)),
+            ("stopTime", &format!("{}", e.stop)),
+            ("stepSize", &format!("{}", e.step)),
+        ],
+    );
 }
 
 /// The GUID derived from the XML's content: SHA-256 of the XML with the placeholder GUID.
 pub fn content_guid<M: Model>() -> String {
-    let digest = Sha256::digest(model_description_with::<M>(GUID_PLACEHOLDER).as_bytes());
+    guid_of(&model_description_with::<M>(GUID_PLACEHOLDER))
+}
+
+/// The GUID of a text (SHA-256, its first 16 bytes in the 8-4-4-4-12 form).
+pub fn guid_of(text: &str) -> String {
+    let digest = Sha256::digest(text.as_bytes());
     let h: String = digest.iter().take(16).map(|b| format!("{b:02x}")).collect();
     format!("{{{}-{}-{}-{}-{}}}", &h[0..8], &h[8..12], &h[12..16], &h[16..20], &h[20..32])
 }

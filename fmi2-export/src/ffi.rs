@@ -27,6 +27,7 @@ use crate::logger::Logger;
 use crate::masks::{self, Guard, States};
 use crate::model::Model;
 use crate::registry::{MAX_LIVE, Registry};
+use crate::state::Owner;
 use crate::status::{Failure, Outcome, ok};
 use crate::types::*;
 
@@ -43,19 +44,32 @@ fn export<M: Model>(c: fmi2Component, guard: &Guard, f: impl FnOnce(&mut Instanc
     let inst = unsafe { &mut *(c as *mut Instance<M>) };
     let state = inst.fsm.state;
     if !guard.allowed.contains(state) {
-        if state != States::FATAL {
-            inst.log.log(
-                fmi2Status::fmi2Error,
-                &format!("{}: illegal call sequence in state {}", guard.name, state.name()),
-            );
-            inst.fsm.state = States::ERROR;
-        }
-        return fmi2Status::fmi2Error;
+        return illegal(inst, guard.name, state.name());
     }
-    match catch_unwind(AssertUnwindSafe(|| f(inst))) {
+    let result = catch_unwind(AssertUnwindSafe(|| f(inst)));
+    settle(inst, guard.name, result)
+}
+
+/// A call of `function` in a state that does not allow it: fmi2Error, logged, and the instance
+/// in Error (in Fatal, nothing is logged or changed). Shared with fmi3-export, whose states
+/// have other names.
+#[cold]
+pub fn illegal<M: Model>(inst: &mut Instance<M>, function: &str, state: &str) -> fmi2Status {
+    if inst.fsm.state != States::FATAL {
+        inst.log.log(fmi2Status::fmi2Error, &format!("{function}: illegal call sequence in state {state}"));
+        inst.fsm.state = States::ERROR;
+    }
+    fmi2Status::fmi2Error
+}
+
+/// The status of a call of `function` that ran inside `catch_unwind`: a failure is logged and
+/// moves the instance to Error or Fatal, a panic poisons it (Fatal). Shared with fmi3-export.
+#[inline]
+pub fn settle<M: Model>(inst: &mut Instance<M>, function: &str, result: std::thread::Result<Outcome>) -> fmi2Status {
+    match result {
         Ok(Ok(status)) => status,
         Ok(Err(Failure { status, message })) => {
-            inst.log.log(status, &format!("{}: {message}", guard.name));
+            inst.log.log(status, &format!("{function}: {message}"));
             match status {
                 fmi2Status::fmi2Error => inst.fsm.state = States::ERROR,
                 fmi2Status::fmi2Fatal => inst.fsm.state = States::FATAL,
@@ -70,10 +84,8 @@ fn export<M: Model>(c: fmi2Component, guard: &Guard, f: impl FnOnce(&mut Instanc
                 .or_else(|| panic.downcast_ref::<String>().cloned())
                 .unwrap_or_default();
             inst.fsm.state = States::FATAL;
-            inst.log.log(
-                fmi2Status::fmi2Fatal,
-                &format!("{}: internal error ({what}); the instance is unusable", guard.name),
-            );
+            inst.log
+                .log(fmi2Status::fmi2Fatal, &format!("{function}: internal error ({what}); the instance is unusable"));
             fmi2Status::fmi2Fatal
         }
     }
@@ -84,7 +96,7 @@ fn export<M: Model>(c: fmi2Component, guard: &Guard, f: impl FnOnce(&mut Instanc
 /// # Safety
 /// Non-NULL `p` must point to `n` valid `T`.
 #[inline(always)]
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
+pub unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Failure> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -98,7 +110,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fai
 /// # Safety
 /// Non-NULL `p` must point to `n` writable `T`.
 #[inline(always)]
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
+pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Failure> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -120,7 +132,7 @@ fn null_array(what: &str, n: usize) -> Failure {
 ///
 /// # Safety
 /// Non-NULL `p` must be NUL-terminated.
-unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a CStr> {
+pub unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a CStr> {
     // SAFETY: non-NULL and NUL-terminated (the FMI contract).
     (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) })
 }
@@ -227,12 +239,18 @@ pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
         if !masks::FREE_INSTANCE.allowed.contains(inst.fsm.state) {
             inst.log.log(fmi2Status::fmi2Error, "fmi2FreeInstance: called during a step; freeing anyway");
         }
-        for &p in &inst.snapshots {
-            // SAFETY: each address came from Box::into_raw in `store` and is removed from the
-            // list when freed, so each is dropped once.
-            drop(unsafe { Box::from_raw(p as *mut Snapshot<M>) });
-        }
+        drop_snapshots(*inst);
     });
+}
+
+/// Frees every FMU state an instance being freed still owns (fmi2FreeInstance,
+/// fmi3FreeInstance).
+pub fn drop_snapshots<M: Model>(inst: Instance<M>) {
+    for &p in &inst.snapshots {
+        // SAFETY: each address came from Box::into_raw in `store` and is removed from the
+        // list when freed, so each is dropped once.
+        drop(unsafe { Box::from_raw(p as *mut Snapshot<M>) });
+    }
 }
 
 pub unsafe fn setup_experiment<M: Model>(
@@ -402,7 +420,7 @@ pub unsafe fn set_string<M: Model>(
 // FMU state
 
 /// Snapshots are `Box<Snapshot<M>>`s owned by their instance; their addresses are kept on it.
-fn snapshot_of<M: Model>(inst: &Instance<M>, s: fmi2FMUstate) -> Result<&Snapshot<M>, Failure> {
+pub fn snapshot_of<M: Model>(inst: &Instance<M>, s: fmi2FMUstate) -> Result<&Snapshot<M>, Failure> {
     if s.is_null() || !inst.snapshots.contains(&(s as usize)) {
         return Err(Failure::error("FMUstate is NULL or was not made by this instance"));
     }
@@ -410,7 +428,9 @@ fn snapshot_of<M: Model>(inst: &Instance<M>, s: fmi2FMUstate) -> Result<&Snapsho
     Ok(unsafe { &*(s as *const Snapshot<M>) })
 }
 
-fn store<M: Model>(inst: &mut Instance<M>, slot: &mut fmi2FMUstate, snap: Snapshot<M>) -> Result<(), Failure> {
+/// Puts `snap` into the host's FMU state variable `slot`: a new snapshot of `inst` when it is
+/// NULL, else over the one it names.
+pub fn store<M: Model>(inst: &mut Instance<M>, slot: &mut fmi2FMUstate, snap: Snapshot<M>) -> Result<(), Failure> {
     if slot.is_null() {
         let p = Box::into_raw(Box::new(snap));
         inst.snapshots.push(p as usize);
@@ -423,43 +443,125 @@ fn store<M: Model>(inst: &mut Instance<M>, slot: &mut fmi2FMUstate, snap: Snapsh
     Ok(())
 }
 
+// The bodies of the FMU-state functions, on the safe instance, for both versions' exports
+// (`owner` is whom serialized bytes belong to: the GUID of FMI 2.0, the token of FMI 3.0).
+
+/// fmi2GetFMUstate / fmi3GetFMUState.
+///
+/// # Safety
+/// `state` is NULL or points to the host's FMU state variable.
+pub unsafe fn get_state<M: Model>(inst: &mut Instance<M>, state: *mut fmi2FMUstate) -> Outcome {
+    if state.is_null() {
+        return Err(Failure::error("FMUstate pointer is NULL"));
+    }
+    let snap = inst.snapshot();
+    // SAFETY: non-NULL pointer to the host's FMU state variable.
+    store(inst, unsafe { &mut *state }, snap)?;
+    ok()
+}
+
+/// fmi2SetFMUstate / fmi3SetFMUState.
+pub fn set_state<M: Model>(inst: &mut Instance<M>, state: fmi2FMUstate) -> Outcome {
+    let snap = snapshot_of(inst, state)?.clone();
+    inst.restore(&snap);
+    ok()
+}
+
+/// fmi2FreeFMUstate / fmi3FreeFMUState.
+///
+/// # Safety
+/// `state` is NULL or points to the host's FMU state variable.
+pub unsafe fn free_state<M: Model>(inst: &mut Instance<M>, state: *mut fmi2FMUstate) -> Outcome {
+    if state.is_null() {
+        return ok(); // "If a null pointer is provided, the call is ignored." (FMI 2.0 §2.1.8)
+    }
+    // SAFETY: non-NULL pointer to the host's FMU state variable.
+    let slot = unsafe { &mut *state };
+    if slot.is_null() {
+        return ok();
+    }
+    snapshot_of(inst, *slot)?;
+    inst.snapshots.retain(|&p| p != *slot as usize);
+    // SAFETY: a live Box<Snapshot<M>> of this instance (checked), now unlisted: dropped once.
+    drop(unsafe { Box::from_raw(*slot as *mut Snapshot<M>) });
+    *slot = std::ptr::null_mut();
+    ok()
+}
+
+/// fmi2SerializedFMUstateSize / fmi3SerializedFMUStateSize.
+///
+/// # Safety
+/// `size` is NULL or points to the host's size_t.
+pub unsafe fn state_size<M: Model>(inst: &Instance<M>, state: fmi2FMUstate, size: *mut usize, owner: Owner) -> Outcome {
+    if size.is_null() {
+        return Err(Failure::error("size is NULL"));
+    }
+    let n = Instance::serialize_for(snapshot_of(inst, state)?, owner).len();
+    // SAFETY: non-NULL pointer to the host's size_t.
+    unsafe { *size = n };
+    ok()
+}
+
+/// fmi2SerializeFMUstate / fmi3SerializeFMUState.
+///
+/// # Safety
+/// `bytes` is NULL or points to `size` writable bytes.
+pub unsafe fn serialize_state<M: Model>(
+    inst: &Instance<M>,
+    state: fmi2FMUstate,
+    bytes: *mut u8,
+    size: usize,
+    owner: Owner,
+) -> Outcome {
+    let data = Instance::serialize_for(snapshot_of(inst, state)?, owner);
+    if size < data.len() {
+        return Err(Failure::error(format!(
+            "buffer of {size} bytes is too small for the state's {} bytes",
+            data.len()
+        )));
+    }
+    // SAFETY: FMI contract: size writable bytes (size ≥ data.len() > 0, so non-empty).
+    let out = unsafe { slice_mut(bytes, data.len(), "serializedState") }?;
+    out.copy_from_slice(&data);
+    ok()
+}
+
+/// fmi2DeSerializeFMUstate / fmi3DeserializeFMUState.
+///
+/// # Safety
+/// `bytes` is NULL or points to `size` readable bytes; `state` is NULL or points to the host's
+/// FMU state variable.
+pub unsafe fn deserialize_state<M: Model>(
+    inst: &mut Instance<M>,
+    bytes: *const u8,
+    size: usize,
+    state: *mut fmi2FMUstate,
+    owner: Owner,
+) -> Outcome {
+    if state.is_null() {
+        return Err(Failure::error("FMUstate pointer is NULL"));
+    }
+    // SAFETY: FMI contract: size readable bytes.
+    let data = unsafe { slice(bytes, size, "serializedState") }?;
+    let snap =
+        Instance::<M>::deserialize_for(data, owner).map_err(|e| Failure::error(format!("state rejected: {e}")))?;
+    // SAFETY: non-NULL pointer to the host's FMU state variable.
+    store(inst, unsafe { &mut *state }, snap)?;
+    ok()
+}
+
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    export::<M>(c, &masks::GET_FMU_STATE, |inst| {
-        if state.is_null() {
-            return Err(Failure::error("FMUstate pointer is NULL"));
-        }
-        let snap = inst.snapshot();
-        // SAFETY: non-NULL pointer to the host's fmi2FMUstate variable.
-        store(inst, unsafe { &mut *state }, snap)?;
-        ok()
-    })
+    // SAFETY: the host's pointer, under the FMI contract.
+    export::<M>(c, &masks::GET_FMU_STATE, |inst| unsafe { get_state(inst, state) })
 }
 
 pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    export::<M>(c, &masks::SET_FMU_STATE, |inst| {
-        let snap = snapshot_of(inst, state)?.clone();
-        inst.restore(&snap);
-        ok()
-    })
+    export::<M>(c, &masks::SET_FMU_STATE, |inst| set_state(inst, state))
 }
 
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    export::<M>(c, &masks::FREE_FMU_STATE, |inst| {
-        if state.is_null() {
-            return ok(); // "If a null pointer is provided, the call is ignored." (FMI 2.0 §2.1.8)
-        }
-        // SAFETY: non-NULL pointer to the host's fmi2FMUstate variable.
-        let slot = unsafe { &mut *state };
-        if slot.is_null() {
-            return ok();
-        }
-        snapshot_of(inst, *slot)?;
-        inst.snapshots.retain(|&p| p != *slot as usize);
-        // SAFETY: a live Box<Snapshot<M>> of this instance (checked), now unlisted: dropped once.
-        drop(unsafe { Box::from_raw(*slot as *mut Snapshot<M>) });
-        *slot = std::ptr::null_mut();
-        ok()
-    })
+    // SAFETY: the host's pointer, under the FMI contract.
+    export::<M>(c, &masks::FREE_FMU_STATE, |inst| unsafe { free_state(inst, state) })
 }
 
 pub unsafe fn serialized_fmu_state_size<M: Model>(
@@ -467,14 +569,9 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    export::<M>(c, &masks::SERIALIZED_FMU_STATE_SIZE, |inst| {
-        if size.is_null() {
-            return Err(Failure::error("size is NULL"));
-        }
-        let n = Instance::serialize(snapshot_of(inst, state)?).len();
-        // SAFETY: non-NULL pointer to the host's size_t.
-        unsafe { *size = n };
-        ok()
+    // SAFETY: the host's pointer, under the FMI contract.
+    export::<M>(c, &masks::SERIALIZED_FMU_STATE_SIZE, |inst| unsafe {
+        state_size(inst, state, size, Instance::<M>::owner())
     })
 }
 
@@ -484,18 +581,9 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    export::<M>(c, &masks::SERIALIZE_FMU_STATE, |inst| {
-        let data = Instance::serialize(snapshot_of(inst, state)?);
-        if size < data.len() {
-            return Err(Failure::error(format!(
-                "buffer of {size} bytes is too small for the state's {} bytes",
-                data.len()
-            )));
-        }
-        // SAFETY: FMI contract: size writable bytes (size ≥ data.len() > 0, so non-empty).
-        let out = unsafe { slice_mut(bytes as *mut u8, data.len(), "serializedState") }?;
-        out.copy_from_slice(&data);
-        ok()
+    // SAFETY: the host's pointer, under the FMI contract.
+    export::<M>(c, &masks::SERIALIZE_FMU_STATE, |inst| unsafe {
+        serialize_state(inst, state, bytes as *mut u8, size, Instance::<M>::owner())
     })
 }
 
@@ -505,16 +593,9 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    export::<M>(c, &masks::DESERIALIZE_FMU_STATE, |inst| {
-        if state.is_null() {
-            return Err(Failure::error("FMUstate pointer is NULL"));
-        }
-        // SAFETY: FMI contract: size readable bytes.
-        let data = unsafe { slice(bytes as *const u8, size, "serializedState") }?;
-        let snap = Instance::<M>::deserialize(data).map_err(|e| Failure::error(format!("state rejected: {e}")))?;
-        // SAFETY: non-NULL pointer to the host's fmi2FMUstate variable.
-        store(inst, unsafe { &mut *state }, snap)?;
-        ok()
+    // SAFETY: the host's pointers, under the FMI contract.
+    export::<M>(c, &masks::DESERIALIZE_FMU_STATE, |inst| unsafe {
+        deserialize_state(inst, bytes as *const u8, size, state, Instance::<M>::owner())
     })
 }
 

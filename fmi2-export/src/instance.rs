@@ -159,7 +159,7 @@ impl<M: Model> Instance<M> {
     /// A Get of one type: `out[k]` = `read(model, row of vrs[k])`; the outputs are brought up
     /// to date once per call, before the first output asked for.
     #[inline]
-    fn get<T>(
+    pub fn get<T>(
         &mut self,
         ty: Type,
         vrs: &[u32],
@@ -268,6 +268,11 @@ impl<M: Model> Instance<M> {
 
     /// fmi2SerializeFMUstate: the bytes of `s`.
     pub fn serialize(s: &Snapshot<M>) -> Vec<u8> {
+        Self::serialize_for(s, Self::owner())
+    }
+
+    /// The bytes of `s`, framed for `owner` (fmi3-export frames with its instantiation token).
+    pub fn serialize_for(s: &Snapshot<M>, owner: Owner) -> Vec<u8> {
         let mut w = StateWriter(Vec::with_capacity(2048));
         let f = &s.fsm;
         w.u32(u32::from(f.state.bits()));
@@ -293,13 +298,18 @@ impl<M: Model> Instance<M> {
         w.f64(f.last_successful_time);
         w.bool(f.terminate);
         s.model.save(&mut w);
-        state::frame(Self::owner(), &w.0)
+        state::frame(owner, &w.0)
     }
 
     /// fmi2DeSerializeFMUstate: a snapshot from bytes made by [`Instance::serialize`]; any
     /// mismatch, truncation or corruption is an error.
     pub fn deserialize(bytes: &[u8]) -> Result<Snapshot<M>, String> {
-        let mut r = StateReader::new(state::unframe(bytes, Self::owner())?);
+        Self::deserialize_for(bytes, Self::owner())
+    }
+
+    /// A snapshot from bytes made by [`Instance::serialize_for`] for `owner`.
+    pub fn deserialize_for(bytes: &[u8], owner: Owner) -> Result<Snapshot<M>, String> {
+        let mut r = StateReader::new(state::unframe(bytes, owner)?);
         let bits = r.u32()?;
         let state = u16::try_from(bits)
             .ok()

@@ -66,11 +66,18 @@ pub use variables::{Base, Causality, DisplayUnit, Type, Unit, Variability, Varia
 /// environment variable `env` to it, so that `env!(env)` gives the GUID fmi2Instantiate
 /// checks. A missing file gives the all-zero GUID (the packager then asks for `--bless`).
 pub fn build_guid(path: &str, env: &str) {
+    build_attribute(path, "guid", env);
+}
+
+/// [`build_guid`] for any attribute holding a GUID (FMI 3.0's `instantiationToken`): the
+/// value of the first `attribute="…"` of the file.
+pub fn build_attribute(path: &str, attribute: &str, env: &str) {
     println!("cargo:rerun-if-changed={path}");
+    let needle = format!(" {attribute}=\"");
     let guid = std::fs::read_to_string(path)
         .ok()
         .and_then(|xml| {
-            let start = xml.find("guid=\"")? + 6;
+            let start = xml.find(&needle)? + needle.len();
             let len = xml[start..].find('"')?;
             Some(xml[start..start + len].to_owned())
         })

@@ -1,9 +1,11 @@
 //! Messages to the host's logger: always with an instance name and a category, the text
-//! passed as the argument of a "%s" format, never as the format itself.
+//! passed as the argument of a "%s" format, never as the format itself (FMI 2.0), or as the
+//! message of FMI 3.0's non-variadic fmi3LogMessageCallback. The logger is shared by both
+//! versions' layers (fmi3-export builds on this crate), so a model logs the same way in both.
 
-use std::ffi::{CStr, CString};
+use std::ffi::{CStr, CString, c_char, c_int, c_void};
 
-use crate::callbacks::call_logger;
+use crate::callbacks::{call_log_message, call_logger};
 use crate::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
 
 /// Log categories, declared in every modelDescription.xml: one for events (OK-level
@@ -22,9 +24,30 @@ fn category(status: fmi2Status) -> usize {
     }
 }
 
-/// The host's logger, copied out of fmi2CallbackFunctions at instantiation.
+/// FMI 3.0's fmi3LogMessageCallback: (instanceEnvironment, status, category, message), the
+/// status as the C enum's int.
+pub type LogMessageCallback = Option<unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char)>;
+
+/// Which host callback a logger calls.
+#[derive(Clone, Copy)]
+enum Sink {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(LogMessageCallback),
+}
+
+impl Sink {
+    fn is_none(self) -> bool {
+        match self {
+            Sink::Fmi2(c) => c.is_none(),
+            Sink::Fmi3(c) => c.is_none(),
+        }
+    }
+}
+
+/// The host's logger, copied out of fmi2CallbackFunctions (or fmi3InstantiateCoSimulation's
+/// arguments) at instantiation.
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Sink,
     environment: fmi2ComponentEnvironment,
     instance: CString,
     /// Debug logging on, per category. Warnings and errors are always reported.
@@ -39,6 +62,15 @@ impl Logger {
         instance: &CStr,
         debug: bool,
     ) -> Self {
+        Self::with_sink(Sink::Fmi2(callback), environment, instance, debug)
+    }
+
+    /// A logger calling FMI 3.0's fmi3LogMessageCallback.
+    pub fn fmi3(callback: LogMessageCallback, environment: *mut c_void, instance: &CStr, debug: bool) -> Self {
+        Self::with_sink(Sink::Fmi3(callback), environment, instance, debug)
+    }
+
+    fn with_sink(callback: Sink, environment: fmi2ComponentEnvironment, instance: &CStr, debug: bool) -> Self {
         Self {
             callback,
             environment,
@@ -84,7 +116,11 @@ impl Logger {
             return;
         }
         let text = CString::new(message.replace('\0', " ")).unwrap_or_default();
-        call_logger(self.callback, self.environment, &self.instance, status, &self.category_names[cat], &text);
+        let category = &self.category_names[cat];
+        match self.callback {
+            Sink::Fmi2(c) => call_logger(c, self.environment, &self.instance, status, category, &text),
+            Sink::Fmi3(c) => call_log_message(c, self.environment, status, category, &text),
+        }
     }
 
     pub fn event(&self, message: &str) {
@@ -93,6 +129,6 @@ impl Logger {
 
     /// Is any debug logging on? (Lets callers skip formatting.)
     pub fn events_on(&self) -> bool {
-        self.enabled[0] && self.callback.is_some()
+        self.enabled[0] && !self.callback.is_none()
     }
 }
