@@ -319,10 +319,10 @@ fn set_values<M: Model, T: Copy>(
     })
 }
 
-/// A per-value setter as a whole-array one.
-fn each_set<M: Model, T: Copy>(
+/// A per-value setter as a whole-array one (fmi3-export's array Set uses it per variable).
+pub fn each_set<M: Model, T: Copy>(
     set: impl Fn(&mut Instance<M>, u32, T) -> Result<(), Failure>,
-) -> impl FnOnce(&mut Instance<M>, &[u32], &[T]) -> Result<(), Failure> {
+) -> impl Fn(&mut Instance<M>, &[u32], &[T]) -> Result<(), Failure> {
     move |inst, vrs, values| {
         for (&r, &v) in vrs.iter().zip(values) {
             set(inst, r, v)?;

@@ -45,15 +45,16 @@ impl States {
     }
 }
 
-/// A function's name and the states it is allowed in.
+/// A function's name and the states it is allowed in: FMI 2.0's [`States`], or another
+/// version's (fmi3-export's masks use it with theirs).
 #[derive(Clone, Copy, Debug)]
-pub struct Guard {
+pub struct Guard<S = States> {
     pub name: &'static str,
-    pub allowed: States,
+    pub allowed: S,
 }
 
-impl Guard {
-    pub const fn new(name: &'static str, allowed: States) -> Self {
+impl<S> Guard<S> {
+    pub const fn new(name: &'static str, allowed: S) -> Self {
         Self { name, allowed }
     }
 }

@@ -4,6 +4,7 @@
 
 use std::ffi::{CStr, c_char};
 
+use fmi2_export::ffi::each_set as each;
 use fmi2_export::instance::Instance as Core;
 use fmi2_export::state::Owner;
 use fmi2_export::status::{Failure, Outcome};
@@ -196,18 +197,6 @@ impl<M: Model> Instance<M> {
                 None => format!("unknown {ty} value reference {vr}"),
             })),
         }
-    }
-}
-
-/// A per-value setter as a whole-slice one.
-fn each<M: Model, T: Copy>(
-    set: impl Fn(&mut Core<M>, u32, T) -> Result<(), Failure>,
-) -> impl Fn(&mut Core<M>, &[u32], &[T]) -> Result<(), Failure> {
-    move |core, rows, values| {
-        for (&r, &v) in rows.iter().zip(values) {
-            set(core, r, v)?;
-        }
-        Ok(())
     }
 }
 

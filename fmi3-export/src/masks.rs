@@ -75,18 +75,8 @@ impl States {
     }
 }
 
-/// A function's name and the states it is allowed in.
-#[derive(Clone, Copy, Debug)]
-pub struct Guard {
-    pub name: &'static str,
-    pub allowed: States,
-}
-
-impl Guard {
-    pub const fn new(name: &'static str, allowed: States) -> Self {
-        Self { name, allowed }
-    }
-}
+/// A function's name and the states it is allowed in (the shared layer's `Guard`).
+pub type Guard = fmi2_export::masks::Guard<States>;
 
 use States as S;
 
