@@ -1,7 +1,8 @@
 //! Packaging of the workspace's FMUs: for each, modelDescription.xml, documentation/index.html
 //! and docs/variables.md generated from its variable table by the generic layer
 //! (`fmi2_export::description`), a reproducible ZIP archive, and a self-check of the built
-//! library through its own fmi2 functions.
+//! library through its own fmi2 functions; and the FMI 3.0 FMUs ([`fmi3s`]) likewise, from
+//! the same tables through `fmi3_export::description`, into target/fmu/fmi3/.
 
 pub mod platform;
 pub mod run;
@@ -42,6 +43,11 @@ pub struct Fmu {
 }
 
 impl Fmu {
+    /// The library the packager builds.
+    pub fn lib(&self) -> platform::Lib {
+        platform::Lib { package: self.package, library: self.library, identifier: self.identifier }
+    }
+
     /// The generated views of model `M`'s table.
     fn of<M: Model>(
         package: &'static str,
@@ -104,6 +110,64 @@ pub fn fmus() -> Vec<Fmu> {
     ]
 }
 
+/// One FMI 3.0 FMU of the workspace: a model of [`fmus`] with its FMI 3.0 export crate.
+pub struct Fmu3 {
+    pub identifier: &'static str,
+    /// The cargo package whose `cdylib` holds the model's fmi3 exports.
+    pub package: &'static str,
+    pub library: &'static str,
+    /// The committed FMI 3.0 modelDescription.xml, relative to the workspace root.
+    pub committed_xml: &'static str,
+    pub model_description: fn() -> String,
+    pub content_token: fn() -> String,
+    pub documentation: fn() -> String,
+    /// Runs the built library at the path through its fmi3 functions, with the token.
+    pub self_check: fn(&Path, &str) -> Result<String, String>,
+}
+
+impl Fmu3 {
+    fn of<M: Model>(
+        package: &'static str,
+        library: &'static str,
+        committed_xml: &'static str,
+        self_check: fn(&Path, &str) -> Result<String, String>,
+    ) -> Self {
+        use fmi3_export::description as d3;
+        Fmu3 {
+            identifier: M::info().identifier,
+            package,
+            library,
+            committed_xml,
+            model_description: d3::model_description::<M>,
+            content_token: d3::content_token::<M>,
+            documentation: d3::documentation::<M>,
+            self_check,
+        }
+    }
+
+    pub fn lib(&self) -> platform::Lib {
+        platform::Lib { package: self.package, library: self.library, identifier: self.identifier }
+    }
+}
+
+/// Every FMI 3.0 FMU the packager builds (the partner models have no FMI 3.0 build yet). Their
+/// export crates are never linked into the packager: the token compiled into each is the
+/// committed XML's, which the packager checks is current, and the self-check instantiates with
+/// the generated token.
+pub fn fmi3s() -> Vec<Fmu3> {
+    vec![Fmu3::of::<CableCut>(
+        "cablecut-fmi3",
+        "cablecut_fmi3",
+        "modelDescription/fmi3/modelDescription.xml",
+        run::cablecut_fmi3_check,
+    )]
+}
+
+/// CableCut's FMI 3.0 modelDescription.xml as generated from its table.
+pub fn fmi3_model_description() -> String {
+    fmi3_export::description::model_description::<CableCut>()
+}
+
 /// CableCut's modelDescription.xml as generated from its table.
 pub fn model_description() -> String {
     d::model_description::<CableCut>()
@@ -145,7 +209,13 @@ pub fn package(xml: &str, documentation: &str, libraries: &[(String, Vec<u8>)]) 
 /// `documentation/index.html` with a section naming the platforms this archive has a
 /// library for, before `</body>`.
 pub fn with_platforms(documentation: &str, platforms: &[platform::Platform]) -> String {
-    let items: String = platforms.iter().map(|p| format!("<li><code>binaries/{}</code></li>", p.name())).collect();
+    let folders: Vec<String> = platforms.iter().map(|p| format!("binaries/{}", p.name())).collect();
+    with_folders(documentation, &folders)
+}
+
+/// `documentation/index.html` with a section naming the library folders of the archive.
+pub fn with_folders(documentation: &str, folders: &[String]) -> String {
+    let items: String = folders.iter().map(|f| format!("<li><code>{f}</code></li>")).collect();
     let section = format!("<h2>Platforms</h2>\n<ul>{items}</ul>\n");
     match documentation.rfind("</body>") {
         Some(i) => format!("{}{section}{}", &documentation[..i], &documentation[i..]),

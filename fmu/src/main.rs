@@ -4,6 +4,11 @@
 //! `--bless` rewrites each committed modelDescription.xml and docs/variables.md from the
 //! variable tables (then rebuild, so the new GUIDs are compiled in).
 //!
+//! The FMI 3.0 FMUs (`fmu::fmi3s`) are built in the same cargo invocation per platform and
+//! written to target/fmu/fmi3/<modelIdentifier>.fmu with FMI 3.0's platform folders
+//! (x86_64-linux, x86_64-windows, x86_64-darwin and aarch64-darwin), then self-checked
+//! through their fmi3 functions.
+//!
 //! `--platforms linux64,win64,darwin64` names the platforms to build, and fails, naming what
 //! to install, when a toolchain is missing. Without it, every platform whose toolchain is
 //! present is built and the others are skipped with a warning (linux64 always: without zig,
@@ -23,6 +28,7 @@ fn shown(root: &Path, p: &Path) -> String {
 fn main() -> ExitCode {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).parent().expect("fmu/ sits in the workspace").to_path_buf();
     let fmus = fmu::fmus();
+    let fmi3s = fmu::fmi3s();
     for f in &fmus {
         if let Err(e) = (f.check_table)() {
             eprintln!("error: the variable table is not valid: {e}");
@@ -40,6 +46,12 @@ fn main() -> ExitCode {
                 println!("wrote {path}");
             }
         }
+        for f in &fmi3s {
+            let p = root.join(f.committed_xml);
+            std::fs::create_dir_all(p.parent().expect("a file in a folder")).expect("create the folder");
+            std::fs::write(&p, (f.model_description)()).expect("write the generated file");
+            println!("wrote {}", f.committed_xml);
+        }
         return ExitCode::SUCCESS;
     }
     for f in &fmus {
@@ -56,6 +68,15 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     }
+    for f in &fmi3s {
+        if std::fs::read_to_string(root.join(f.committed_xml)).unwrap_or_default() != (f.model_description)() {
+            eprintln!(
+                "error: {} is out of date with {}'s variable table; run `cargo run -p fmu -- --bless`, then package again",
+                f.committed_xml, f.identifier
+            );
+            return ExitCode::FAILURE;
+        }
+    }
     let tc = Toolchain::detect();
     let platforms = match choose_platforms(&tc) {
         Ok(p) => p,
@@ -68,14 +89,20 @@ fn main() -> ExitCode {
     let target = if target.is_absolute() { target } else { root.join(target) };
     // libraries[f]: (path in the archive, file) per platform.
     let mut libraries: Vec<Vec<(String, PathBuf)>> = fmus.iter().map(|_| Vec::new()).collect();
+    let mut fmi3_libraries: Vec<Vec<(String, PathBuf)>> = fmi3s.iter().map(|_| Vec::new()).collect();
+    let libs: Vec<_> = fmus.iter().map(|f| f.lib()).chain(fmi3s.iter().map(|f| f.lib())).collect();
     let mut costs = Vec::new();
     for &p in &platforms {
         let t0 = Instant::now();
         println!("==== building {} ({})", p.name(), describe(p, &tc));
-        match p.build(&tc, &root, &target, &fmus) {
+        match p.build(&tc, &root, &target, &libs) {
             Ok(files) => {
-                for ((f, lib), file) in fmus.iter().zip(&mut libraries).zip(files) {
-                    lib.push((p.archive_path(f.identifier), file));
+                let (fmi2_files, fmi3_files) = files.split_at(fmus.len());
+                for ((f, lib), file) in fmus.iter().zip(&mut libraries).zip(fmi2_files) {
+                    lib.push((p.archive_path(f.identifier), file.clone()));
+                }
+                for ((f, lib), file) in fmi3s.iter().zip(&mut fmi3_libraries).zip(fmi3_files) {
+                    lib.extend(p.fmi3_files(file, &target, &f.lib()));
                 }
             }
             Err(e) => {
@@ -88,16 +115,13 @@ fn main() -> ExitCode {
     let out_dir = target.join("fmu");
     std::fs::create_dir_all(&out_dir).expect("create target/fmu");
     for (f, libs) in fmus.iter().zip(&libraries) {
-        let mut contents = Vec::new();
-        for (name, file) in libs {
-            match std::fs::read(file) {
-                Ok(b) => contents.push((name.clone(), b)),
-                Err(e) => {
-                    eprintln!("error: cannot read {}: {e}", file.display());
-                    return ExitCode::FAILURE;
-                }
+        let contents = match read_libraries(libs) {
+            Ok(c) => c,
+            Err(e) => {
+                eprintln!("error: {e}");
+                return ExitCode::FAILURE;
             }
-        }
+        };
         let doc = fmu::with_platforms(&(f.documentation)(), &platforms);
         let fmu_bytes = fmu::package(&(f.model_description)(), &doc, &contents);
         let out = out_dir.join(format!("{}.fmu", f.identifier));
@@ -123,8 +147,48 @@ fn main() -> ExitCode {
             }
         }
     }
+    let out_dir = out_dir.join("fmi3");
+    std::fs::create_dir_all(&out_dir).expect("create target/fmu/fmi3");
+    for (f, libs) in fmi3s.iter().zip(&fmi3_libraries) {
+        let contents = match read_libraries(libs) {
+            Ok(c) => c,
+            Err(e) => {
+                eprintln!("error: {e}");
+                return ExitCode::FAILURE;
+            }
+        };
+        let folders: Vec<String> =
+            libs.iter().map(|(n, _)| n.rsplit_once('/').map_or(n.clone(), |(d, _)| d.to_owned())).collect();
+        let doc = fmu::with_folders(&(f.documentation)(), &folders);
+        let fmu_bytes = fmu::package(&(f.model_description)(), &doc, &contents);
+        let out = out_dir.join(format!("{}.fmu", f.identifier));
+        std::fs::write(&out, &fmu_bytes).expect("write the .fmu");
+        let sizes: Vec<String> = contents.iter().map(|(n, b)| format!("{n} {} bytes", b.len())).collect();
+        let token = (f.content_token)();
+        println!("wrote {} ({} bytes: {}; token {token})", shown(&root, &out), fmu_bytes.len(), sizes.join(", "));
+        let Some((_, so)) = libs.iter().find(|(n, _)| n.starts_with("binaries/x86_64-linux/")) else {
+            println!("(no x86_64-linux library: the self-check is skipped)");
+            continue;
+        };
+        match (f.self_check)(so, &token) {
+            Ok(report) => println!("{report}"),
+            Err(e) => {
+                eprintln!("error: running the packaged FMI 3.0 {} library failed: {e}", f.identifier);
+                return ExitCode::FAILURE;
+            }
+        }
+    }
     println!("platforms built: {}", costs.join(", "));
     ExitCode::SUCCESS
+}
+
+/// The bytes of each library, with its path in the archive.
+fn read_libraries(libs: &[(String, PathBuf)]) -> Result<Vec<(String, Vec<u8>)>, String> {
+    libs.iter()
+        .map(|(name, file)| {
+            std::fs::read(file).map(|b| (name.clone(), b)).map_err(|e| format!("cannot read {}: {e}", file.display()))
+        })
+        .collect()
 }
 
 /// How platform `p` is built here, for the console.

@@ -13,7 +13,14 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::Fmu;
+/// A shared library the packager builds: its cargo package, its file stem as cargo writes it
+/// (`lib{library}.so`) and the model identifier it is renamed to.
+#[derive(Clone, Copy, Debug)]
+pub struct Lib {
+    pub package: &'static str,
+    pub library: &'static str,
+    pub identifier: &'static str,
+}
 
 /// A platform of FMI 2.0's `binaries/` directory.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -56,6 +63,25 @@ impl Platform {
         format!("binaries/{}/{identifier}.{ext}", self.name())
     }
 
+    /// FMI 3.0's platform folders for this platform's library `built` of `lib`: (path in the
+    /// archive, file). darwin64's universal library is FMI 3.0's two thin ones, which the build
+    /// leaves in its target folder.
+    pub fn fmi3_files(self, built: &Path, target: &Path, lib: &Lib) -> Vec<(String, PathBuf)> {
+        let id = lib.identifier;
+        match self {
+            Platform::Linux64 => vec![(format!("binaries/x86_64-linux/{id}.so"), built.to_path_buf())],
+            Platform::Win64 => vec![(format!("binaries/x86_64-windows/{id}.dll"), built.to_path_buf())],
+            Platform::Darwin64 => DARWIN_TARGETS
+                .iter()
+                .zip(["x86_64-darwin", "aarch64-darwin"])
+                .map(|(triple, folder)| {
+                    let thin = target.join("platforms").join(self.name()).join(triple).join("release");
+                    (format!("binaries/{folder}/{id}.dylib"), thin.join(format!("lib{}.dylib", lib.library)))
+                })
+                .collect(),
+        }
+    }
+
     /// What the platform's build needs and is missing, as install hints; empty when its
     /// toolchain is complete. linux64 never misses anything: without zig it falls back to
     /// the host build ([`Toolchain::linux_native`]).
@@ -91,7 +117,7 @@ impl Platform {
     }
 
     /// Builds every FMU's library for this platform; the library files, in `fmus`' order.
-    pub fn build(self, tc: &Toolchain, root: &Path, target: &Path, fmus: &[Fmu]) -> Result<Vec<PathBuf>, String> {
+    pub fn build(self, tc: &Toolchain, root: &Path, target: &Path, fmus: &[Lib]) -> Result<Vec<PathBuf>, String> {
         let dir = target.join("platforms").join(self.name());
         match self {
             Platform::Linux64 if tc.linux_native() => {

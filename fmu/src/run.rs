@@ -275,3 +275,78 @@ pub fn winch_drive_check(so: &Path, guid: &str) -> Result<String, String> {
     check("fmi2Terminate", fmu.terminate())?;
     Ok(out.trim_end().to_owned())
 }
+
+/// The packager's self-check of CableCut's FMI 3.0 library: the paper run through its fmi3
+/// functions, the four tensions read as one array per step, against the paper's figures.
+pub fn cablecut_fmi3_check(so: &Path, token: &str) -> Result<String, String> {
+    use fmi3_export::types::fmi3Status;
+    let lib = fmi3_host::Library::open(so)?;
+    // SAFETY: an FMU's library; its fmi3 symbols have the signatures of FMI 3.0.
+    let api = unsafe { fmi3_host::Api::load(&lib)? };
+    for name in fmi3_host::FUNCTIONS {
+        // SAFETY: only looked up, never called.
+        unsafe { lib.symbol::<unsafe extern "C" fn()>(name) }?;
+    }
+    let view = fmi3_export::View::new(cablecut::fmi2::variables::table().as_slice());
+    let vr = |name: &str| view.find(name).map(|v| v.vr).ok_or(format!("no FMI 3.0 variable {name}"));
+    let check = |what: &str, s: fmi3Status| {
+        if s == fmi3Status::fmi3OK { Ok(()) } else { Err(format!("{what} returned status {}", s as i32)) }
+    };
+    let fmu = fmi3_host::Instance::instantiate(&api, "paper", token, false)
+        .ok_or("fmi3InstantiateCoSimulation returned NULL")?;
+    let (h, steps) = (0.01, 1000);
+    check("fmi3EnterInitializationMode", fmu.enter_init(0.0, Some(10.0)))?;
+    check("fmi3ExitInitializationMode", fmu.exit_init())?;
+    let (tension, flags) = (vr("wire.tension")?, [vr("cut.active")?, vr("tensions.feasible")?]);
+    let (mut peak, mut peak_at, mut cut, mut feasible) = ((0.0, 0), 0.0, None::<(f64, f64)>, true);
+    for k in 0..=steps {
+        let t = k as f64 * h;
+        if k > 0 {
+            let tc = (k - 1) as f64 * h;
+            let (s, out) = fmu.do_step(tc, h);
+            check("fmi3DoStep", s)?;
+            let stopped = out.terminate_simulation || out.early_return || out.event_handling_needed;
+            if stopped || out.last_successful_time != tc + h {
+                return Err(format!("fmi3DoStep to t = {t} s gave {out:?}"));
+            }
+        }
+        let mut tau = [0.0; 4];
+        check("fmi3GetFloat64(wire.tension)", fmu.get_f64(&[tension], &mut tau))?;
+        for (w, &x) in tau.iter().enumerate() {
+            if x > peak.0 {
+                (peak, peak_at) = ((x, w + 1), t);
+            }
+        }
+        let mut b = [0u8; 2];
+        check("fmi3GetBoolean", fmu.get_bool(&flags, &mut b))?;
+        if b[0] == 1 {
+            cut = Some((cut.map_or(t, |c| c.0), t));
+        }
+        feasible &= b[1] == 1;
+    }
+    let mut running = [0.0];
+    check("fmi3GetFloat64(tensions.peak)", fmu.get_f64(&[vr("tensions.peak")?], &mut running))?;
+    let (s, recommended) = fmu.get_string(vr("wire.recommended")?);
+    check("fmi3GetString", s)?;
+    check("fmi3Terminate", fmu.terminate())?;
+    if running[0] != peak.0 || !feasible || !(1.8e4..=2.3e4).contains(&peak.0) {
+        return Err(format!(
+            "peak tension {} N (running maximum {} N), feasible throughout: {feasible}",
+            peak.0, running[0]
+        ));
+    }
+    let mut out = format!(
+        "paper scenario through the FMU's fmi3 functions (0 … 10 s, step 0.01 s; all {} fmi3 functions exported):\n",
+        fmi3_host::FUNCTIONS.len()
+    );
+    if let Some((a, b)) = cut {
+        out += &format!("  machining from t = {a:.2} s to {b:.2} s\n");
+    }
+    out += &format!(
+        "  peak tension {:.1} N in wire.tension[{}] at t = {peak_at:.2} s; feasible at every step; recommended: {}",
+        peak.0,
+        peak.1,
+        recommended.unwrap_or_default()
+    );
+    Ok(out)
+}

@@ -327,3 +327,69 @@ fn platform_vibration_description_is_current_with_its_dependencies() {
     assert!(committed.contains("name=\"excitation.Fx\""));
     assert!(committed.contains("unit=\"N.m/rad\""));
 }
+
+/// The committed FMI 3.0 modelDescription.xml is what CableCut's table generates, its
+/// per-wire variables are arrays of 4 and the rest as in FMI 2.0, with unique value
+/// references, units that are defined and outputs that depend on inputs.
+#[test]
+fn fmi3_model_description_is_current_with_arrays() {
+    let f = &fmu::fmi3s()[0];
+    let committed = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../",
+        "modelDescription/fmi3/modelDescription.xml"
+    ))
+    .expect("modelDescription/fmi3/modelDescription.xml is committed");
+    assert!(
+        committed == fmu::fmi3_model_description(),
+        "{} is stale: run `cargo run -p fmu -- --bless`",
+        f.committed_xml
+    );
+    assert!(committed.contains(&format!("instantiationToken=\"{}\"", (f.content_token)())));
+    let els = walk(&committed);
+    let vars: Vec<&BTreeMap<String, String>> = els
+        .iter()
+        .filter(|(p, _)| p.split('/').count() == 3 && p.starts_with("fmiModelDescription/ModelVariables/"))
+        .map(|(_, a)| a)
+        .collect();
+    let dims: Vec<&BTreeMap<String, String>> =
+        els.iter().filter(|(p, _)| p.ends_with("/Dimension")).map(|(_, a)| a).collect();
+    let vrs: BTreeSet<&str> = vars.iter().map(|a| a["valueReference"].as_str()).collect();
+    assert_eq!(vrs.len(), vars.len(), "value references are unique");
+    let names: BTreeSet<&str> = vars.iter().map(|a| a["name"].as_str()).collect();
+    for array in [
+        "wire.tension",
+        "wire.motorTorque",
+        "wire.length",
+        "wire.driveTorque",
+        "spool.radius",
+        "anchor.x",
+        "attachment.angle",
+    ] {
+        assert!(names.contains(array), "{array} is an array variable");
+    }
+    assert!(names.iter().all(|n| !n.contains('[')), "no element rows are left: {names:?}");
+    assert_eq!(dims.iter().filter(|d| d["start"] == "4").count(), 15, "15 per-wire arrays");
+    assert_eq!(dims.iter().filter(|d| d["start"] == "3").count(), 1, "mode.frequency");
+    // Every FMI 2.0 scalar outside the families keeps its name.
+    for (name, _) in (fmu::fmus()[0].variables)().into_iter().filter(|(n, _)| !n.contains('[')) {
+        assert!(names.contains(name.as_str()), "{name} is in the FMI 3.0 XML");
+    }
+    let units: BTreeSet<&str> =
+        els.iter().filter(|(p, _)| p.ends_with("UnitDefinitions/Unit")).map(|(_, a)| a["name"].as_str()).collect();
+    assert!(vars.iter().filter_map(|a| a.get("unit")).all(|u| units.contains(u.as_str())));
+    assert_eq!(vars.iter().filter(|a| a["causality"] == "independent").count(), 1);
+    let outputs: BTreeSet<&str> =
+        vars.iter().filter(|a| a["causality"] == "output").map(|a| a["valueReference"].as_str()).collect();
+    let listed: BTreeSet<&str> = els
+        .iter()
+        .filter(|(p, _)| p.ends_with("ModelStructure/Output"))
+        .map(|(_, a)| a["valueReference"].as_str())
+        .collect();
+    assert_eq!(outputs, listed, "ModelStructure lists every output");
+    let inputs: BTreeSet<&str> =
+        vars.iter().filter(|a| a["causality"] == "input").map(|a| a["valueReference"].as_str()).collect();
+    for (_, a) in els.iter().filter(|(p, _)| p.ends_with("ModelStructure/Output")) {
+        assert!(a["dependencies"].split_whitespace().all(|d| inputs.contains(d)), "{a:?}");
+    }
+}
