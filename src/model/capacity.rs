@@ -124,6 +124,8 @@ pub fn interval_capacity<const N: usize>(
 /// Most rows (2 per wire) and columns (s, μ⁺, μ⁻, one slack per row, the phase-1 variable,
 /// the right-hand side).
 const ROWS: usize = 2 * MAX_WIRES;
+/// The most rows an [`Lp`] holds.
+pub(crate) const MAX_ROWS: usize = ROWS;
 const COLS: usize = 1 + 2 * (MAX_WIRES - 3) + ROWS + 2;
 const RHS: usize = COLS - 1;
 /// Pivots below this (in the scaled tableau, entries of order 1) count as zero.

@@ -12,6 +12,10 @@
 //! balances the wrench with the least squared bound violation ([`solve`]);
 //! [`Infeasible::Bounded`] keeps every tension within the bounds and leaves the least weighted
 //! wrench residual ([`solve_with`]).
+//!
+//! The upper bound may differ per wire, τ_min ≤ τ_i ≤ τ_max,i: every function is generic over
+//! [`Bounds`], with [`TensionLimits`] (one τ_max, the paper's) and [`WireLimits`] (one per
+//! wire, e.g. the rope's τ_max intersected with what each motor can give, eq. 3).
 
 use super::math::{Jacobian, PerWire, Wrench};
 
@@ -22,11 +26,111 @@ pub const MAX_WIRES: usize = 12;
 const MAX_DIM: usize = 2 * MAX_WIRES;
 const MAX_CONS: usize = 2 * MAX_WIRES;
 
-/// Tension bounds 0 ≤ τ_min ≤ τ_i ≤ τ_max (eq. 26), N.
+/// Tension bounds 0 ≤ τ_min ≤ τ_i ≤ τ_max (eq. 26), N: one upper bound for every wire.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TensionLimits {
     pub min: f64,
     pub max: f64,
+}
+
+/// Tension bounds τ_min ≤ τ_i ≤ τ_max,i with an upper bound per wire, N: the rope's τ_max
+/// intersected with what each motor can give ([`WireLimits::with_upper`]). An upper bound
+/// below τ_min makes every problem infeasible.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WireLimits<const N: usize> {
+    pub min: f64,
+    pub max: PerWire<N>,
+}
+
+impl<const N: usize> WireLimits<N> {
+    /// `limits` with the upper bound of every wire lowered to `upper` where that is below
+    /// τ_max: τ_max,i = min(τ_max, upper_i).
+    pub fn with_upper(limits: &TensionLimits, upper: &PerWire<N>) -> Self {
+        Self { min: limits.min, max: upper.map(|u| u.min(limits.max)) }
+    }
+
+    /// The first wire whose upper bound lies below τ_min (no tension is admissible there).
+    pub fn empty_wire(&self) -> Option<usize> {
+        self.max.iter().position(|&m| !(m >= self.min))
+    }
+}
+
+/// The bounds the solve takes: τ_min common to every wire, τ_max,i per wire. Every function
+/// of the solve is generic over it; for [`TensionLimits`] each `upper(i)` is the one τ_max, so
+/// that path compiles to the scalar code (the same operations, bit for bit), and
+/// [`WireLimits`] with equal upper bounds gives the same results as `TensionLimits`.
+pub trait Bounds<const N: usize>: Copy + std::fmt::Debug {
+    /// τ_min.
+    fn lower(&self) -> f64;
+    /// τ_max,i of wire `i`.
+    fn upper(&self, i: usize) -> f64;
+    /// The bounds moved: [τ_min + lo, τ_max,i + hi].
+    fn shifted(&self, lo: f64, hi: f64) -> Self;
+    /// The upper bounds capped: [τ_min, min(τ_max,i, top)].
+    fn capped(&self, top: f64) -> Self;
+    /// Every upper bound raised to τ_min where it lies below (an empty range made a point).
+    fn nonempty(&self) -> Self;
+    /// The largest finite |τ_max,i| (0 if none), for tolerances.
+    fn upper_size(&self) -> f64;
+    /// Whether every wire has the same upper bound.
+    fn common_upper(&self) -> bool;
+}
+
+/// |x| if finite, else 0.
+fn finite_abs(x: f64) -> f64 {
+    if x.is_finite() { x.abs() } else { 0.0 }
+}
+
+impl<const N: usize> Bounds<N> for TensionLimits {
+    #[inline(always)]
+    fn lower(&self) -> f64 {
+        self.min
+    }
+    #[inline(always)]
+    fn upper(&self, _: usize) -> f64 {
+        self.max
+    }
+    fn shifted(&self, lo: f64, hi: f64) -> Self {
+        Self { min: self.min + lo, max: self.max + hi }
+    }
+    fn capped(&self, top: f64) -> Self {
+        Self { min: self.min, max: top.min(self.max) }
+    }
+    fn nonempty(&self) -> Self {
+        Self { min: self.min, max: self.max.max(self.min) }
+    }
+    fn upper_size(&self) -> f64 {
+        finite_abs(self.max)
+    }
+    fn common_upper(&self) -> bool {
+        true
+    }
+}
+
+impl<const N: usize> Bounds<N> for WireLimits<N> {
+    #[inline(always)]
+    fn lower(&self) -> f64 {
+        self.min
+    }
+    #[inline(always)]
+    fn upper(&self, i: usize) -> f64 {
+        self.max[i]
+    }
+    fn shifted(&self, lo: f64, hi: f64) -> Self {
+        Self { min: self.min + lo, max: self.max.map(|m| m + hi) }
+    }
+    fn capped(&self, top: f64) -> Self {
+        Self { min: self.min, max: self.max.map(|m| top.min(m)) }
+    }
+    fn nonempty(&self) -> Self {
+        Self { min: self.min, max: self.max.map(|m| m.max(self.min)) }
+    }
+    fn upper_size(&self) -> f64 {
+        self.max.iter().fold(0.0, |s, &m| s.max(finite_abs(m)))
+    }
+    fn common_upper(&self) -> bool {
+        self.max.iter().all(|&m| m == self.max[0])
+    }
 }
 
 /// Why no tension vector could be computed.
@@ -228,35 +332,35 @@ pub const SINGULAR_RATIO: f64 = 1e-10;
 /// Resolves the redundancy for the wrench `w` the wires must exert (eq. 24). When no tension
 /// vector within the bounds balances `w`, the balanced tensions with the least squared bound
 /// violation ([`Infeasible::Balanced`]); [`solve_with`] offers the other choice.
-pub fn solve<const N: usize>(
+pub fn solve<const N: usize, L: Bounds<N>>(
     j: &Jacobian<N>,
     w: &Wrench,
-    limits: &TensionLimits,
+    limits: &L,
 ) -> Result<TensionSolution<N>, SolveError> {
-    solve_as::<N, true>(j, w, limits)
+    solve_as::<N, true, _>(j, w, limits)
 }
 
 /// The solve for n wires: the closed form for n = 4, the QR path otherwise; `BALANCE` adds
 /// the least-violation fallback where the problem is infeasible.
 #[inline(always)]
-fn solve_as<const N: usize, const BALANCE: bool>(
+fn solve_as<const N: usize, const BALANCE: bool, L: Bounds<N>>(
     j: &Jacobian<N>,
     w: &Wrench,
-    limits: &TensionLimits,
+    limits: &L,
 ) -> Result<TensionSolution<N>, SolveError> {
     if N == 4 {
         let (tau_p, n) = cofactor_r1(j, w)?;
-        return finish::<N, BALANCE>(tau_p, &[n], limits);
+        return finish::<N, BALANCE, _>(tau_p, &[n], limits);
     }
-    qr_as::<N, BALANCE>(j, w, limits)
+    qr_as::<N, BALANCE, _>(j, w, limits)
 }
 
 /// The general path (Householder QR of J) with or without the fallback.
 #[inline(always)]
-fn qr_as<const N: usize, const BALANCE: bool>(
+fn qr_as<const N: usize, const BALANCE: bool, L: Bounds<N>>(
     j: &Jacobian<N>,
     w: &Wrench,
-    limits: &TensionLimits,
+    limits: &L,
 ) -> Result<TensionSolution<N>, SolveError> {
     let dec = Decomposition::new(j)?;
     let tau_p = dec.particular(w);
@@ -265,7 +369,7 @@ fn qr_as<const N: usize, const BALANCE: bool>(
     for (k, b) in basis.iter_mut().enumerate().take(r) {
         *b = dec.null_vector(k);
     }
-    finish::<N, BALANCE>(tau_p, &basis[..r], limits)
+    finish::<N, BALANCE, _>(tau_p, &basis[..r], limits)
 }
 
 /// [`solve`] with the choice of what to return when the problem is infeasible. `rho` (m) is
@@ -274,10 +378,10 @@ fn qr_as<const N: usize, const BALANCE: bool>(
 /// machine ([`mean_radius`] of `Machine::attach_radius`). A `rho` that is not positive and
 /// finite counts as 1 m. Feasible problems give the same result as [`solve`], bit for bit
 /// (`solve` runs first, unchanged; the bounded solve is a cold, out-of-line function).
-pub fn solve_with<const N: usize>(
+pub fn solve_with<const N: usize, L: Bounds<N>>(
     j: &Jacobian<N>,
     w: &Wrench,
-    limits: &TensionLimits,
+    limits: &L,
     infeasible: Infeasible,
     rho: f64,
 ) -> Result<TensionSolution<N>, SolveError> {
@@ -297,10 +401,10 @@ pub fn solve_with<const N: usize>(
 /// move λ to the objective's optimum over the same polytope
 /// P = {λ : τ_min ≤ τ_p + Nλ ≤ τ_max} ([`optimize`]). Where max-margin is unbounded
 /// (τ_max = ∞), the least-norm tensions are returned.
-pub fn solve_objective<const N: usize>(
+pub fn solve_objective<const N: usize, L: Bounds<N>>(
     j: &Jacobian<N>,
     w: &Wrench,
-    limits: &TensionLimits,
+    limits: &L,
     objective: Objective,
     infeasible: Infeasible,
     rho: f64,
@@ -333,16 +437,17 @@ pub const FACE_TOLERANCE: f64 = 1e-11;
 ///   candidate when round-off empties it.
 /// - r > 1: the LP in (t, μ), λ = λ_ln + μ, by the Bland's-rule simplex of
 ///   [`super::capacity`], started at the least-norm point (every row holds at μ = 0, no
-///   phase 1). For min-max the rows τ_i ≤ τ_max are implied (t* ≤ max_i τ_ln,i ≤ τ_max) and
-///   dropped, and t = max_i τ_ln,i − v, v ≥ 0 maximized. The tie-break is the least-norm
+///   phase 1). For min-max the rows τ_i ≤ τ_max,i are implied where τ_max,i ≥ max_i τ_ln,i
+///   (t* ≤ max_i τ_ln,i) and dropped (all of them for a common bound), and
+///   t = max_i τ_ln,i − v, v ≥ 0 maximized. The tie-break is the least-norm
 ///   point (the active-set LDP) of the optimal face widened by δ = [`FACE_TOLERANCE`]·T,
 ///   or the simplex's vertex if round-off empties that.
 #[cold]
 #[inline(never)]
-fn optimize<const N: usize>(
+fn optimize<const N: usize, L: Bounds<N>>(
     j: &Jacobian<N>,
     w: &Wrench,
-    limits: &TensionLimits,
+    limits: &L,
     objective: Objective,
     ln: TensionSolution<N>,
 ) -> Result<TensionSolution<N>, SolveError> {
@@ -372,9 +477,9 @@ fn optimize<const N: usize>(
         let mut ldp = Ldp::new(r);
         for k in 0..N {
             let row: [f64; MAX_WIRES] = std::array::from_fn(|c| if c < r { basis[c][k] } else { 0.0 });
-            ldp.push(&row[..r], target.min - tau_p[k]);
+            ldp.push(&row[..r], target.lower() - tau_p[k]);
             let neg: [f64; MAX_WIRES] = std::array::from_fn(|c| -row[c]);
-            ldp.push(&neg[..r], tau_p[k] - target.max);
+            ldp.push(&neg[..r], tau_p[k] - target.upper(k));
         }
         match ldp.solve() {
             Ok(Some(x)) => lambda[..r].copy_from_slice(&x[..r]),
@@ -395,10 +500,10 @@ fn optimize<const N: usize>(
 
 /// r = 1: λ at the objective's optimum over [λ_lo, λ_hi] = `interval` (see [`optimize`]);
 /// `None` where max-margin is unbounded.
-fn optimum_r1<const N: usize>(
+fn optimum_r1<const N: usize, L: Bounds<N>>(
     tau_p: &PerWire<N>,
     n: &PerWire<N>,
-    limits: &TensionLimits,
+    limits: &L,
     objective: Objective,
     interval: (f64, f64),
 ) -> Option<f64> {
@@ -406,16 +511,16 @@ fn optimum_r1<const N: usize>(
     let mut lines = [(0.0, 0.0); 2 * MAX_WIRES];
     let mut m = 0;
     for i in 0..N {
-        lines[m] = (tau_p[i] - limits.min, n[i]);
+        lines[m] = (tau_p[i] - limits.lower(), n[i]);
         m += 1;
-        if objective == Objective::MaxMargin && limits.max.is_finite() {
-            lines[m] = (limits.max - tau_p[i], -n[i]);
+        if objective == Objective::MaxMargin && limits.upper(i).is_finite() {
+            lines[m] = (limits.upper(i) - tau_p[i], -n[i]);
             m += 1;
         }
     }
     if objective == Objective::MinMax {
         for l in lines[..m].iter_mut() {
-            l.0 += limits.min; // τ_i itself
+            l.0 += limits.lower(); // τ_i itself
         }
     }
     let lines = &lines[..m];
@@ -452,8 +557,8 @@ fn optimum_r1<const N: usize>(
     }
     let (t, at) = best;
     let face = match objective {
-        Objective::MinMax => TensionLimits { min: limits.min, max: -t },
-        _ => TensionLimits { min: limits.min + t, max: limits.max - t },
+        Objective::MinMax => limits.capped(-t),
+        _ => limits.shifted(t, -t),
     };
     let (a, b) = interval_r1(tau_p, n, &face);
     Some(if a <= b { 0f64.max(a).min(b) } else { at })
@@ -461,34 +566,47 @@ fn optimum_r1<const N: usize>(
 
 /// r > 1: the simplex LP of [`optimize`] from the least-norm tensions `tau_ln`. Returns the
 /// optimal vertex's μ (λ = λ_ln + μ) and the bounds of the optimal face widened by δ, or
-/// `None` where max-margin is unbounded.
+/// `None` where max-margin is unbounded, or where min-max with per-wire bounds needs more
+/// rows than the LP holds (2n plus one per wire whose τ_max,i lies below the least-norm
+/// solution's largest tension, over [`capacity::MAX_ROWS`](super::capacity::MAX_ROWS) = 24:
+/// never for n ≤ 8).
 #[allow(clippy::type_complexity)]
-fn optimum_lp<const N: usize>(
+fn optimum_lp<const N: usize, L: Bounds<N>>(
     tau_ln: &PerWire<N>,
     basis: &[PerWire<N>],
-    limits: &TensionLimits,
+    limits: &L,
     objective: Objective,
-) -> Result<Option<([f64; MAX_WIRES], TensionLimits)>, SolveError> {
+) -> Result<Option<([f64; MAX_WIRES], L)>, SolveError> {
     let r = basis.len();
     let finite = |x: f64| if x.is_finite() { x.abs() } else { 0.0 };
-    let scale = finite(limits.min).max(finite(limits.max)).max(1.0);
+    let scale = finite(limits.lower()).max(limits.upper_size()).max(1.0);
     let top = tau_ln.max();
-    let mut lp = super::capacity::Lp::new(r, 2 * N);
+    // Min-max: τ_i ≤ τ_max,i is implied by τ_i ≤ top − v (v ≥ 0) where τ_max,i ≥ top, and for
+    // a common bound (top ≤ τ_max); a wire whose own bound lies below `top` keeps its row.
+    let capped = |i: usize| objective == Objective::MinMax && !limits.common_upper() && limits.upper(i) < top;
+    let rows = 2 * N + (0..N).filter(|&i| capped(i)).count();
+    if rows > super::capacity::MAX_ROWS {
+        return Ok(None); // (only for n > 8 wires with many bounds below `top`)
+    }
+    let mut lp = super::capacity::Lp::new(r, rows);
     // (Every row holds at x = 0, so phase 1 only retires its variable.)
     for i in 0..N {
         let c: [f64; MAX_WIRES] = std::array::from_fn(|k| if k < r { basis[k][i] } else { 0.0 });
         let neg: [f64; MAX_WIRES] = std::array::from_fn(|k| -c[k]);
         // Round-off may leave the least-norm point a hair outside: the rows hold at μ = 0.
-        let lower = ((tau_ln[i] - limits.min) / scale).max(0.0);
+        let lower = ((tau_ln[i] - limits.lower()) / scale).max(0.0);
         match objective {
             Objective::MinMax => {
                 // τ_i ≤ top − v  ⇔  (Nμ)_i + v ≤ top − τ_ln,i;  τ_i ≥ τ_min.
                 lp.row(1.0, &c[..r], ((top - tau_ln[i]) / scale).max(0.0));
                 lp.row(0.0, &neg[..r], lower);
+                if capped(i) {
+                    lp.row(0.0, &c[..r], ((limits.upper(i) - tau_ln[i]) / scale).max(0.0));
+                }
             }
             _ => {
                 // τ_i ≤ τ_max − t  and  τ_i ≥ τ_min + t.
-                lp.row(1.0, &c[..r], ((limits.max - tau_ln[i]) / scale).max(0.0));
+                lp.row(1.0, &c[..r], ((limits.upper(i) - tau_ln[i]) / scale).max(0.0));
                 lp.row(1.0, &neg[..r], lower);
             }
         }
@@ -503,20 +621,20 @@ fn optimum_lp<const N: usize>(
     let delta = FACE_TOLERANCE * scale;
     let t = x0 * scale;
     let face = match objective {
-        Objective::MinMax => TensionLimits { min: limits.min, max: (top - t + delta).min(limits.max) },
-        _ => TensionLimits { min: limits.min + t - delta, max: limits.max - t + delta },
+        Objective::MinMax => limits.capped(top - t + delta),
+        _ => limits.shifted(t - delta, -t + delta),
     };
     Ok(Some((mu, face)))
 }
 
 /// [`solve`] without the least-violation fallback (λ = 0 when infeasible): the same
 /// operations on feasible problems, so the same result bit for bit.
-fn solve_strict<const N: usize>(
+fn solve_strict<const N: usize, L: Bounds<N>>(
     j: &Jacobian<N>,
     w: &Wrench,
-    limits: &TensionLimits,
+    limits: &L,
 ) -> Result<TensionSolution<N>, SolveError> {
-    solve_as::<N, false>(j, w, limits)
+    solve_as::<N, false, _>(j, w, limits)
 }
 
 /// The mean attachment radius ρ that [`solve_with`] expects, from `Machine::attach_radius`.
@@ -525,12 +643,12 @@ pub fn mean_radius<const N: usize>(attach_radius: &PerWire<N>) -> f64 {
 }
 
 /// The general path (Householder QR of J), for any n ≥ 4; [`solve`] uses it for n > 4.
-pub fn solve_qr<const N: usize>(
+pub fn solve_qr<const N: usize, L: Bounds<N>>(
     j: &Jacobian<N>,
     w: &Wrench,
-    limits: &TensionLimits,
+    limits: &L,
 ) -> Result<TensionSolution<N>, SolveError> {
-    qr_as::<N, true>(j, w, limits)
+    qr_as::<N, true, _>(j, w, limits)
 }
 
 /// For n = 4 (r = 1): the null vector of Jᵀ by cofactors, n_i = (−1)^i det(J without row i)
@@ -572,10 +690,10 @@ fn cofactor_r1<const N: usize>(j: &Jacobian<N>, w: &Wrench) -> Result<(PerWire<N
 
 /// λ*, the tensions and their diagnostics for τ = τ_p + Nλ; when infeasible and `BALANCE`,
 /// the least-violation λ ([`closest`]), else λ = 0.
-fn finish<const N: usize, const BALANCE: bool>(
+fn finish<const N: usize, const BALANCE: bool, L: Bounds<N>>(
     tau_p: PerWire<N>,
     basis: &[PerWire<N>],
-    limits: &TensionLimits,
+    limits: &L,
 ) -> Result<TensionSolution<N>, SolveError> {
     let r = basis.len();
     let mut lambda = [0.0; N];
@@ -592,9 +710,9 @@ fn finish<const N: usize, const BALANCE: bool>(
         let mut ldp = Ldp::new(r);
         for k in 0..N {
             let row: [f64; MAX_WIRES] = std::array::from_fn(|c| if c < r { basis[c][k] } else { 0.0 });
-            ldp.push(&row[..r], limits.min - tau_p[k]);
+            ldp.push(&row[..r], limits.lower() - tau_p[k]);
             let neg: [f64; MAX_WIRES] = std::array::from_fn(|c| -row[c]);
-            ldp.push(&neg[..r], tau_p[k] - limits.max);
+            ldp.push(&neg[..r], tau_p[k] - limits.upper(k));
         }
         match ldp.solve()? {
             Some(x) => {
@@ -628,10 +746,10 @@ fn finish<const N: usize, const BALANCE: bool>(
 /// The feasible interval of λ for r = 1: τ_min ≤ τ_p,i + n_i λ ≤ τ_max for all i
 /// (the eight inequalities of Section 3 when n = 4).
 #[inline(always)]
-pub fn interval_r1<const N: usize>(tau_p: &PerWire<N>, n: &PerWire<N>, limits: &TensionLimits) -> (f64, f64) {
+pub fn interval_r1<const N: usize, L: Bounds<N>>(tau_p: &PerWire<N>, n: &PerWire<N>, limits: &L) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
     for i in 0..N {
-        let (a, b) = (limits.min - tau_p[i], limits.max - tau_p[i]);
+        let (a, b) = (limits.lower() - tau_p[i], limits.upper(i) - tau_p[i]);
         if n[i] > 0.0 {
             lo = lo.max(a / n[i]);
             hi = hi.min(b / n[i]);
@@ -646,10 +764,10 @@ pub fn interval_r1<const N: usize>(tau_p: &PerWire<N>, n: &PerWire<N>, limits: &
 }
 
 /// Smallest distance of any tension to its bounds, and the wire that has it.
-pub fn margin<const N: usize>(tau: &PerWire<N>, limits: &TensionLimits) -> (f64, usize) {
+pub fn margin<const N: usize, L: Bounds<N>>(tau: &PerWire<N>, limits: &L) -> (f64, usize) {
     let mut best = (f64::INFINITY, 0);
     for i in 0..N {
-        let m = (tau[i] - limits.min).min(limits.max - tau[i]);
+        let m = (tau[i] - limits.lower()).min(limits.upper(i) - tau[i]);
         if m < best.0 {
             best = (m, i);
         }
@@ -662,10 +780,10 @@ pub fn margin<const N: usize>(tau: &PerWire<N>, limits: &TensionLimits) -> (f64,
 /// toward least norm with weight `CLOSEST_NORM_WEIGHT` relative to the violation.
 #[cold]
 #[inline(never)]
-fn closest<const N: usize>(
+fn closest<const N: usize, L: Bounds<N>>(
     tau_p: &PerWire<N>,
     basis: &[PerWire<N>],
-    limits: &TensionLimits,
+    limits: &L,
     lambda: &mut [f64; N],
 ) -> Result<(), SolveError> {
     let r = basis.len();
@@ -676,7 +794,7 @@ fn closest<const N: usize>(
     // Work in units of `scale` so that ε has the same meaning for every problem size.
     // Only finite bounds set the scale: τ_max = ∞ (no upper bound) must not swamp it.
     let finite_or_zero = |x: f64| if x.is_finite() { x.abs() } else { 0.0 };
-    let scale = tau_p.amax().max(finite_or_zero(limits.max)).max(finite_or_zero(limits.min)).max(1.0);
+    let scale = tau_p.amax().max(limits.upper_size()).max(finite_or_zero(limits.lower())).max(1.0);
     let sq = CLOSEST_NORM_WEIGHT.sqrt();
     let mut ldp = Ldp::new(r + N);
     // Variables y = (μ, s) with λ = μ·scale/√ε: ½‖y‖² = ½(ε‖λ/scale‖² + ‖s‖²), s_i ≥ violation_i.
@@ -686,11 +804,11 @@ fn closest<const N: usize>(
             row[c] = b[k] / sq;
         }
         row[r + k] = 1.0;
-        ldp.push(&row[..r + N], (limits.min - tau_p[k]) / scale);
+        ldp.push(&row[..r + N], (limits.lower() - tau_p[k]) / scale);
         for v in row.iter_mut().take(r) {
             *v = -*v;
         }
-        ldp.push(&row[..r + N], (tau_p[k] - limits.max) / scale);
+        ldp.push(&row[..r + N], (tau_p[k] - limits.upper(k)) / scale);
     }
     let y = ldp.solve()?.ok_or(SolveError::IterationLimit)?;
     for c in 0..r {
@@ -703,13 +821,13 @@ fn closest<const N: usize>(
 /// τ = τ_p + nλ (r = 1) form an interval [L, R]; the one nearest 0. V is convex and piecewise
 /// quadratic, so V′ is piecewise linear and non-decreasing with kinks where a tension meets a
 /// bound: the ends are found exactly on the segments where V′ changes sign. No iteration.
-pub fn closest_r1<const N: usize>(tau_p: &PerWire<N>, n: &PerWire<N>, limits: &TensionLimits) -> f64 {
+pub fn closest_r1<const N: usize, L: Bounds<N>>(tau_p: &PerWire<N>, n: &PerWire<N>, limits: &L) -> f64 {
     // V′(λ)/2.
     let slope = |l: f64| {
         let mut g = 0.0;
         for i in 0..N {
             let t = tau_p[i] + n[i] * l;
-            g += n[i] * ((t - limits.max).max(0.0) - (limits.min - t).max(0.0));
+            g += n[i] * ((t - limits.upper(i)).max(0.0) - (limits.lower() - t).max(0.0));
         }
         g
     };
@@ -717,7 +835,7 @@ pub fn closest_r1<const N: usize>(tau_p: &PerWire<N>, n: &PerWire<N>, limits: &T
     let mut m = 0;
     for i in 0..N {
         if n[i] != 0.0 {
-            for bound in [limits.min, limits.max] {
+            for bound in [limits.lower(), limits.upper(i)] {
                 let k = (bound - tau_p[i]) / n[i];
                 if k.is_finite() {
                     kinks[m] = k;
@@ -789,15 +907,20 @@ pub fn closest_r1<const N: usize>(tau_p: &PerWire<N>, n: &PerWire<N>, limits: &T
 /// round-off; checked in debug builds); a wire whose column has a clear component along the
 /// residual (cosine > 1e-6) is put on the bound it is pulled to, where every minimizer has it;
 /// and `unbalanced` is computed from the tensions returned, so that it is exactly what they
-/// leave unbalanced.
+/// leave unbalanced. Where some τ_max,i < τ_min (per-wire bounds only), that wire's range is
+/// taken as the point τ_min ([`Bounds::nonempty`]) and `margin` is against the bounds given.
 #[cold]
 #[inline(never)]
-fn bounded<const N: usize>(
+fn bounded<const N: usize, L: Bounds<N>>(
     j: &Jacobian<N>,
     w: &Wrench,
-    limits: &TensionLimits,
+    given: &L,
     rho: f64,
 ) -> Result<TensionSolution<N>, SolveError> {
+    // A wire whose upper bound lies below τ_min (a motor that cannot hold even τ_min) admits no
+    // tension: it is held at τ_min, the least it may carry, and the margin below is taken
+    // against the bounds given (negative there).
+    let limits = &given.nonempty();
     let rho = if rho > 0.0 && rho.is_finite() { rho } else { 1.0 };
     let a: [V3; N] = std::array::from_fn(|i| V3::new(j[(i, 0)], j[(i, 1)], j[(i, 2)] / rho));
     let b = V3::new(w[0], w[1], w[2] / rho);
@@ -814,7 +937,7 @@ fn bounded<const N: usize>(
     // the bounds widened by δ (the clamp below takes the tensions back inside, moving Jᵀτ by
     // ≤ ‖J‖δ).
     let finite = |x: f64| if x.is_finite() { x.abs() } else { 0.0 };
-    let size = finite(limits.min).max(finite(limits.max)).max(target.amax()).max(1.0);
+    let size = finite(limits.lower()).max(limits.upper_size()).max(target.amax()).max(1.0);
     // Whether the tensions below balance w* within the (widened) bounds; only then is the
     // clamp a move of round-off size.
     let mut within = direct.is_some();
@@ -823,7 +946,7 @@ fn bounded<const N: usize>(
         None => {
             let mut s = None;
             for delta in [1e-12, 1e-10, 1e-9] {
-                let wide = TensionLimits { min: limits.min - delta * size, max: limits.max + delta * size };
+                let wide = limits.shifted(-delta * size, delta * size);
                 let retry = solve(j, &target, &wide)?;
                 if retry.feasible {
                     s = Some(retry);
@@ -842,8 +965,8 @@ fn bounded<const N: usize>(
         within = true;
     }
     let before = s.tensions;
-    for t in s.tensions.iter_mut() {
-        *t = t.max(limits.min).min(limits.max);
+    for (i, t) in s.tensions.iter_mut().enumerate() {
+        *t = t.max(limits.lower()).min(limits.upper(i));
     }
     // The clamp moves a tension by at most the widening δ ≤ 1e-9·size, or by round-off, where
     // the tensions balanced w* within the widened bounds. (Where even the widest solve found
@@ -864,14 +987,14 @@ fn bounded<const N: usize>(
     if u.norm() > 1e-6 * (b.norm() + y.norm()) {
         for (i, ai) in a.iter().enumerate() {
             let c = ai.dot(&u) / (ai.norm() * u.norm());
-            if c > 1e-6 && limits.max.is_finite() {
-                s.tensions[i] = limits.max;
+            if c > 1e-6 && limits.upper(i).is_finite() {
+                s.tensions[i] = limits.upper(i);
             } else if c < -1e-6 {
-                s.tensions[i] = limits.min;
+                s.tensions[i] = limits.lower();
             }
         }
     }
-    let (margin, binding_wire) = margin(&s.tensions, limits);
+    let (margin, binding_wire) = margin(&s.tensions, given);
     s.feasible = false;
     s.margin = margin;
     s.binding_wire = binding_wire;
@@ -883,13 +1006,13 @@ fn bounded<const N: usize>(
 /// Is `tau` (a minimizer of ‖Aτ − b‖ within the bounds) the only one? With r = b − Aτ, any
 /// other minimizer achieves the same Aτ and can differ only on the wires that are free or
 /// at a bound with a_iᵀr = 0; if those are ≤ 3 with independent columns, it cannot differ.
-fn unique<const N: usize>(a: &[V3; N], b: &V3, tau: &PerWire<N>, lim: &TensionLimits) -> bool {
+fn unique<const N: usize, L: Bounds<N>>(a: &[V3; N], b: &V3, tau: &PerWire<N>, lim: &L) -> bool {
     let r = b - a.iter().zip(tau.iter()).fold(V3::zeros(), |s, (ai, t)| s + ai * *t);
     let size = b.norm() + a.iter().zip(tau.iter()).map(|(ai, t)| ai.norm() * t.abs()).sum::<f64>();
     let mut c = [V3::zeros(); 3];
     let mut k = 0;
     for i in 0..N {
-        let at_bound = tau[i] <= lim.min || tau[i] >= lim.max;
+        let at_bound = tau[i] <= lim.lower() || tau[i] >= lim.upper(i);
         if !at_bound || a[i].dot(&r).abs() <= 1e-9 * a[i].norm() * (r.norm() + 1e-6 * size) {
             if k == 3 {
                 return false;
@@ -935,9 +1058,9 @@ fn combine(c: &[V3; 3], x: &[f64; 3], k: usize) -> V3 {
 /// the free tensions solve min ‖A_F x − (b − Σ_{i∉F} a_i τ_i)‖ in closed form and the
 /// candidate counts if they are within the bounds. Exact and without iteration; the count
 /// is Σ_{k≤3} C(n, k) 2^{n−k} (80 for n = 4).
-fn nearest_enumerated<const N: usize>(a: &[V3; N], b: &V3, lim: &TensionLimits) -> V3 {
+fn nearest_enumerated<const N: usize, L: Bounds<N>>(a: &[V3; N], b: &V3, lim: &L) -> V3 {
     let all: u32 = (1u32 << N) - 1;
-    let inside = |x: f64| x >= lim.min && x <= lim.max;
+    let inside = |i: usize, x: f64| x >= lim.lower() && x <= lim.upper(i);
     let mut best = (f64::INFINITY, *b);
     for free in 0..=all {
         let k = free.count_ones() as usize;
@@ -945,10 +1068,12 @@ fn nearest_enumerated<const N: usize>(a: &[V3; N], b: &V3, lim: &TensionLimits) 
             continue;
         }
         let mut c = [V3::zeros(); 3];
+        let mut idx = [0; 3];
         let mut m = 0;
         for (i, ai) in a.iter().enumerate() {
             if free & (1 << i) != 0 {
                 c[m] = *ai;
+                idx[m] = i;
                 m += 1;
             }
         }
@@ -975,7 +1100,7 @@ fn nearest_enumerated<const N: usize>(a: &[V3; N], b: &V3, lim: &TensionLimits) 
             let mut finite = true;
             for (i, ai) in a.iter().enumerate() {
                 if fixed & (1 << i) != 0 {
-                    let t = if sub & (1 << i) != 0 { lim.max } else { lim.min };
+                    let t = if sub & (1 << i) != 0 { lim.upper(i) } else { lim.lower() };
                     finite &= t.is_finite();
                     base += ai * t;
                 }
@@ -993,7 +1118,7 @@ fn nearest_enumerated<const N: usize>(a: &[V3; N], b: &V3, lim: &TensionLimits) 
                         [r.dot(&c[1].cross(&c[2])) / d3, c[0].dot(&r.cross(&c[2])) / d3, c[0].dot(&c[1].cross(&r)) / d3]
                     }
                 };
-                if x[..k].iter().all(|&t| inside(t)) {
+                if (0..k).all(|f| inside(idx[f], x[f])) {
                     let p = base + combine(&c, &x, k);
                     let d = (b - p).norm_squared();
                     if d < best.0 {
@@ -1040,11 +1165,11 @@ fn free_least_squares(c: &[V3; 3], k: usize, r: &V3) -> Option<[f64; 3]> {
 /// Each outer step lowers the residual, so no free set repeats and the method is finite; the
 /// free set stays ≤ 3 independent columns. `None` if `max_iter` is exceeded (never seen) or
 /// the bounds are not finite where needed.
-fn bvls<const N: usize>(a: &[V3; N], b: &V3, lim: &TensionLimits) -> Option<PerWire<N>> {
-    if !lim.min.is_finite() {
+fn bvls<const N: usize, L: Bounds<N>>(a: &[V3; N], b: &V3, lim: &L) -> Option<PerWire<N>> {
+    if !lim.lower().is_finite() {
         return None;
     }
-    let mut tau = PerWire::<N>::repeat(lim.min);
+    let mut tau = PerWire::<N>::repeat(lim.lower());
     let mut free = [usize::MAX; 3];
     let mut nf = 0;
     let norms: [f64; N] = std::array::from_fn(|i| a[i].norm());
@@ -1062,7 +1187,7 @@ fn bvls<const N: usize>(a: &[V3; N], b: &V3, lim: &TensionLimits) -> Option<PerW
                 continue;
             }
             let g = a[i].dot(&r) / norms[i];
-            let pull = if tau[i] <= lim.min { g } else { -g };
+            let pull = if tau[i] <= lim.lower() { g } else { -g };
             if pull > best {
                 best = pull;
                 enter = i;
@@ -1093,7 +1218,7 @@ fn bvls<const N: usize>(a: &[V3; N], b: &V3, lim: &TensionLimits) -> Option<PerW
                 rejected |= 1 << enter;
                 break;
             };
-            if (0..nf).all(|k| z[k] > lim.min && z[k] < lim.max) {
+            if (0..nf).all(|k| z[k] > lim.lower() && z[k] < lim.upper(free[k])) {
                 for k in 0..nf {
                     tau[free[k]] = z[k];
                 }
@@ -1103,11 +1228,11 @@ fn bvls<const N: usize>(a: &[V3; N], b: &V3, lim: &TensionLimits) -> Option<PerW
             // Step from τ_F toward z up to the first bound.
             let mut alpha = 1.0f64;
             for k in 0..nf {
-                let (t, zk) = (tau[free[k]], z[k]);
-                let to = if zk <= lim.min {
-                    (lim.min - t) / (zk - t)
-                } else if zk >= lim.max {
-                    (lim.max - t) / (zk - t)
+                let (t, zk, max) = (tau[free[k]], z[k], lim.upper(free[k]));
+                let to = if zk <= lim.lower() {
+                    (lim.lower() - t) / (zk - t)
+                } else if zk >= max {
+                    (max - t) / (zk - t)
                 } else {
                     continue;
                 };
@@ -1124,11 +1249,11 @@ fn bvls<const N: usize>(a: &[V3; N], b: &V3, lim: &TensionLimits) -> Option<PerW
             let mut k = 0;
             while k < nf {
                 let i = free[k];
-                let t = tau[i] + alpha * (z[k] - tau[i]);
-                let hit = if z[k] <= lim.min && t <= lim.min + 1e-14 * lim.min.abs().max(lim.max.abs()) {
-                    Some(lim.min)
-                } else if z[k] >= lim.max && t >= lim.max - 1e-14 * lim.max.abs() {
-                    Some(lim.max)
+                let (t, max) = (tau[i] + alpha * (z[k] - tau[i]), lim.upper(i));
+                let hit = if z[k] <= lim.lower() && t <= lim.lower() + 1e-14 * lim.lower().abs().max(max.abs()) {
+                    Some(lim.lower())
+                } else if z[k] >= max && t >= max - 1e-14 * max.abs() {
+                    Some(max)
                 } else {
                     None
                 };
