@@ -1,6 +1,8 @@
 //! Tension objectives (`limits.objective`, `tensions.objective`) against an LP oracle:
 //! Clarabel's max-margin and min-max LPs on thousands of random feasible problems for
-//! n = 4, 6, 8; least-norm unchanged bit for bit; the FMU parameter end to end.
+//! n = 4, 6, 8; least-norm unchanged bit for bit; the FMU parameter end to end. With per-wire
+//! upper bounds (the motors' torque limit, `limits.motor_torque_max`) every objective, the
+//! least-norm one too (Clarabel's QP), against the same oracle for n = 4 and 6.
 
 mod common;
 
@@ -12,7 +14,7 @@ use cablecut::model::Simulation;
 use cablecut::model::kinematics::Wires;
 use cablecut::model::math::{Jacobian, PerWire, Wrench};
 use cablecut::model::tensions::{
-    Infeasible, Objective, TensionLimits, TensionSolution, mean_radius, solve_objective, solve_with,
+    Bounds, Infeasible, Objective, TensionLimits, TensionSolution, WireLimits, mean_radius, solve_objective, solve_with,
 };
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::*;
@@ -29,10 +31,22 @@ fn settings() -> DefaultSettings<f64> {
     }
 }
 
-/// Clarabel LP in (τ, t), in units of τ_max: max-margin max t s.t. τ_min + t ≤ τ ≤ τ_max − t;
-/// min-max min t s.t. τ ≤ t, τ_min ≤ τ ≤ τ_max; both with Jᵀτ = w. The optimal t (N).
-fn clarabel_lp<const N: usize>(j: &Jacobian<N>, w: &Wrench, lim: &TensionLimits, obj: Objective) -> Option<f64> {
-    let s = lim.max;
+/// The largest finite upper bound: the scale of the problem (N).
+fn top<const N: usize>(lim: &impl Bounds<N>) -> f64 {
+    lim.upper_size()
+}
+
+/// Clarabel LP in (τ, t), in units of the largest τ_max,i: max-margin max t s.t.
+/// τ_min + t ≤ τ_i ≤ τ_max,i − t; min-max min t s.t. τ ≤ t, τ_min ≤ τ_i ≤ τ_max,i; least-norm
+/// the QP min ‖τ‖² + t² (t = 0) s.t. τ_min ≤ τ_i ≤ τ_max,i; all with Jᵀτ = w. The optimal
+/// value (t, or ‖τ‖ for least-norm; N) and Clarabel's τ.
+fn clarabel_lp<const N: usize>(
+    j: &Jacobian<N>,
+    w: &Wrench,
+    lim: &impl Bounds<N>,
+    obj: Objective,
+) -> Option<(f64, PerWire<N>)> {
+    let s = top(lim);
     let n1 = N + 1;
     let unit = |i: usize, a: f64, t: f64| {
         (0..n1)
@@ -53,37 +67,48 @@ fn clarabel_lp<const N: usize>(j: &Jacobian<N>, w: &Wrench, lim: &TensionLimits,
     for i in 0..N {
         match obj {
             Objective::MaxMargin => {
-                rows.push(unit(i, 1.0, 1.0)); // τ_i + t ≤ τ_max
-                b.push(1.0);
+                rows.push(unit(i, 1.0, 1.0)); // τ_i + t ≤ τ_max,i
+                b.push(lim.upper(i) / s);
                 rows.push(unit(i, -1.0, 1.0)); // −τ_i + t ≤ −τ_min
-                b.push(-lim.min / s);
+                b.push(-lim.lower() / s);
             }
             _ => {
-                rows.push(unit(i, 1.0, -1.0)); // τ_i − t ≤ 0
-                b.push(0.0);
-                rows.push(unit(i, 1.0, 0.0)); // τ_i ≤ τ_max
-                b.push(1.0);
+                if obj == Objective::MinMax {
+                    rows.push(unit(i, 1.0, -1.0)); // τ_i − t ≤ 0
+                    b.push(0.0);
+                }
+                rows.push(unit(i, 1.0, 0.0)); // τ_i ≤ τ_max,i
+                b.push(lim.upper(i) / s);
                 rows.push(unit(i, -1.0, 0.0)); // −τ_i ≤ −τ_min
-                b.push(-lim.min / s);
+                b.push(-lim.lower() / s);
             }
         }
     }
     let m = rows.len() - 3;
     let a = CscMatrix::from(&rows);
-    let p = CscMatrix::zeros((n1, n1));
     let mut q = vec![0.0; n1];
-    q[N] = if obj == Objective::MaxMargin { -1.0 } else { 1.0 };
+    let p = match obj {
+        Objective::LeastNorm => CscMatrix::identity(n1),
+        _ => {
+            q[N] = if obj == Objective::MaxMargin { -1.0 } else { 1.0 };
+            CscMatrix::zeros((n1, n1))
+        }
+    };
     let cones = [ZeroConeT(3), NonnegativeConeT(m)];
     let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings()).unwrap();
     solver.solve();
-    matches!(solver.solution.status, SolverStatus::Solved).then(|| solver.solution.x[N] * s)
+    let x = &solver.solution.x;
+    let tau = PerWire::<N>::from_fn(|i, _| x[i] * s);
+    let v = if obj == Objective::LeastNorm { tau.norm() } else { x[N] * s };
+    matches!(solver.solution.status, SolverStatus::Solved).then_some((v, tau))
 }
 
-/// The objective's value at `tau`: the margin, or the largest tension.
-fn value<const N: usize>(tau: &PerWire<N>, lim: &TensionLimits, obj: Objective) -> f64 {
+/// The objective's value at `tau`: the margin, the largest tension, or ‖τ‖.
+fn value<const N: usize>(tau: &PerWire<N>, lim: &impl Bounds<N>, obj: Objective) -> f64 {
     match obj {
         Objective::MinMax => tau.max(),
-        _ => tau.iter().map(|&t| (t - lim.min).min(lim.max - t)).fold(f64::INFINITY, f64::min),
+        Objective::LeastNorm => tau.norm(),
+        _ => cablecut::model::tensions::margin(tau, lim).0,
     }
 }
 
@@ -98,6 +123,16 @@ struct Tally {
 /// Random problems as in tests/tensions.rs: a new machine every 8 cases, wrench forces
 /// log-uniform in [1 N, 0.5 τ_max]; the feasible ones are checked.
 fn check<const N: usize>(seed: u64, n_cases: usize, obj: Objective) -> Tally {
+    check_with::<N, _>(seed, n_cases, obj, |_, lim| lim)
+}
+
+/// [`check`] with the bounds `bounds(rng, limits)` makes of each case's random limits.
+fn check_with<const N: usize, L: Bounds<N>>(
+    seed: u64,
+    n_cases: usize,
+    obj: Objective,
+    bounds: impl Fn(&mut Rng, TensionLimits) -> L,
+) -> Tally {
     let mut rng = Rng::new(seed);
     let mut machine = random_machine::<N>(&mut rng);
     let mut t = Tally::default();
@@ -110,6 +145,8 @@ fn check<const N: usize>(seed: u64, n_cases: usize, obj: Objective) -> Tally {
         let min = if rng.unit() < 0.3 { 0.0 } else { rng.range(0.5, 50.0) };
         let lim = TensionLimits { min, max: rng.range(300.0, 3000.0) };
         let w = random_wrench(&mut rng, 1.0, 0.5 * lim.max);
+        let lim = bounds(&mut rng, lim);
+        let scale = top(&lim);
         let rho = mean_radius(&machine.attach_radius);
         let ln = solve_with(&j, &w, &lim, Infeasible::Bounded, rho).unwrap();
         let ours = solve_objective(&j, &w, &lim, obj, Infeasible::Bounded, rho).unwrap();
@@ -122,14 +159,19 @@ fn check<const N: usize>(seed: u64, n_cases: usize, obj: Objective) -> Tally {
         check_solution(&j, &w, &lim, &ours, case);
         let v = value(&ours.tensions, &lim, obj);
         let v_ln = value(&ln.tensions, &lim, obj);
-        let sign = if obj == Objective::MinMax { -1.0 } else { 1.0 };
-        assert!(sign * (v - v_ln) >= -1e-12 * lim.max, "N = {N}, case {case}: worse than least-norm: {v} vs {v_ln}");
-        if sign * (v - v_ln) > 1e-9 * lim.max {
+        let sign = if obj == Objective::MaxMargin { 1.0 } else { -1.0 };
+        assert!(sign * (v - v_ln) >= -1e-12 * scale, "N = {N}, case {case}: worse than least-norm: {v} vs {v_ln}");
+        if sign * (v - v_ln) > 1e-9 * scale {
             t.better_than_least_norm += 1;
         }
-        let Some(oracle) = clarabel_lp(&j, &w, &lim, obj) else { continue };
+        let Some((oracle, tau)) = clarabel_lp(&j, &w, &lim, obj) else { continue };
         t.compared += 1;
-        let diff = (v - oracle).abs() / lim.max;
+        if obj == Objective::LeastNorm {
+            // Strictly convex: one minimizer, which Clarabel finds to its tolerance.
+            let d = (ours.tensions - tau).amax() / scale;
+            assert!(d <= 1e-6, "N = {N}, case {case}: least-norm τ differs from Clarabel's by {d:.2e}·τ_max");
+        }
+        let diff = (v - oracle).abs() / scale;
         t.max_diff = t.max_diff.max(diff);
         assert!(
             diff <= 1e-9,
@@ -138,8 +180,12 @@ fn check<const N: usize>(seed: u64, n_cases: usize, obj: Objective) -> Tally {
         );
     }
     eprintln!(
-        "{obj:?} N = {N}: {} feasible of {n_cases}, {} compared with Clarabel, max |t - t_lp| = {:.2e} tau_max, {} strictly better than least-norm",
-        t.feasible, t.compared, t.max_diff, t.better_than_least_norm
+        "{obj:?} N = {N}{}: {} feasible of {n_cases}, {} compared with Clarabel, max |t - t_lp| = {:.2e} tau_max, {} strictly better than least-norm",
+        if seed >= 100 { " (per-wire upper bounds)" } else { "" },
+        t.feasible,
+        t.compared,
+        t.max_diff,
+        t.better_than_least_norm
     );
     assert!(t.compared * 10 >= t.feasible * 9, "Clarabel failed too often: {t:?}");
     assert!(t.feasible * 4 >= n_cases, "too few feasible cases: {t:?}");
@@ -150,15 +196,16 @@ fn check<const N: usize>(seed: u64, n_cases: usize, obj: Objective) -> Tally {
 fn check_solution<const N: usize>(
     j: &Jacobian<N>,
     w: &Wrench,
-    lim: &TensionLimits,
+    lim: &impl Bounds<N>,
     s: &TensionSolution<N>,
     case: usize,
 ) {
     let scale = s.tensions.amax().max(w.amax()).max(1.0);
     let balance = (j.transpose() * s.tensions - w).amax() / scale;
     assert!(balance <= 1e-12, "N = {N}, case {case}: Jᵀτ − w = {balance:e}");
-    for &t in s.tensions.iter() {
-        assert!(t >= lim.min - 1e-10 * lim.max && t <= lim.max * (1.0 + 1e-10), "case {case}: τ = {t} outside {lim:?}");
+    for (i, &t) in s.tensions.iter().enumerate() {
+        let tol = 1e-10 * top(lim);
+        assert!(t >= lim.lower() - tol && t <= lim.upper(i) + tol, "case {case}: τ = {t} outside {lim:?}");
     }
     let (m, wire) = cablecut::model::tensions::margin(&s.tensions, lim);
     assert_eq!((s.margin, s.binding_wire), (m, wire));
@@ -193,6 +240,72 @@ fn min_max_against_lp_6_wires() {
 #[test]
 fn min_max_against_lp_8_wires() {
     check::<8>(82, cases(2000, 10000), Objective::MinMax);
+}
+
+/// Per-wire upper bounds: the case's τ_max lowered, for each wire with probability ½, to a
+/// random fraction of it in [0.2, 1], as a motor's torque limit does (never below τ_min here:
+/// those cases are infeasible, which the least-norm cross-check covers).
+fn per_wire<const N: usize>(rng: &mut Rng, lim: TensionLimits) -> WireLimits<N> {
+    let upper = PerWire::<N>::from_fn(|_, _| {
+        if rng.unit() < 0.5 { lim.max } else { lim.min + (lim.max - lim.min) * rng.range(0.2, 1.0) }
+    });
+    WireLimits::with_upper(&lim, &upper)
+}
+
+#[test]
+fn per_wire_least_norm_against_qp_4_wires() {
+    check_with::<4, _>(141, cases(1500, 10000), Objective::LeastNorm, per_wire);
+}
+
+#[test]
+fn per_wire_least_norm_against_qp_6_wires() {
+    check_with::<6, _>(161, cases(1000, 5000), Objective::LeastNorm, per_wire);
+}
+
+#[test]
+fn per_wire_max_margin_against_lp_4_wires() {
+    check_with::<4, _>(142, cases(1500, 10000), Objective::MaxMargin, per_wire);
+}
+
+#[test]
+fn per_wire_max_margin_against_lp_6_wires() {
+    check_with::<6, _>(162, cases(1000, 5000), Objective::MaxMargin, per_wire);
+}
+
+#[test]
+fn per_wire_min_max_against_lp_4_wires() {
+    check_with::<4, _>(143, cases(1500, 10000), Objective::MinMax, per_wire);
+}
+
+#[test]
+fn per_wire_min_max_against_lp_6_wires() {
+    check_with::<6, _>(163, cases(1000, 5000), Objective::MinMax, per_wire);
+}
+
+/// Per-wire bounds all equal to τ_max give today's results bit for bit: every objective, both
+/// infeasible modes, n = 4, 6, 8.
+#[test]
+fn equal_per_wire_bounds_are_the_common_bound_bit_for_bit() {
+    fn run<const N: usize>(seed: u64) {
+        let mut rng = Rng::new(seed);
+        let machine = random_machine::<N>(&mut rng);
+        for _ in 0..300 {
+            let j = Wires::at(&machine, &random_pose(&mut rng, &machine)).unwrap().jacobian;
+            let lim = TensionLimits { min: 2.0, max: rng.range(300.0, 3000.0) };
+            let wide = WireLimits::<N>::with_upper(&lim, &PerWire::repeat(f64::MAX));
+            let w = random_wrench(&mut rng, 1.0, lim.max);
+            for mode in [Infeasible::Bounded, Infeasible::Balanced] {
+                for obj in [Objective::LeastNorm, Objective::MaxMargin, Objective::MinMax] {
+                    let a = solve_objective(&j, &w, &lim, obj, mode, 0.1).unwrap();
+                    let b = solve_objective(&j, &w, &wide, obj, mode, 0.1).unwrap();
+                    assert_eq!(format!("{a:?}"), format!("{b:?}"), "{obj:?} {mode:?}");
+                }
+            }
+        }
+    }
+    run::<4>(11);
+    run::<6>(12);
+    run::<8>(13);
 }
 
 /// `solve_objective` with least-norm is `solve_with`, bit for bit, in both infeasible modes.

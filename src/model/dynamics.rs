@@ -44,6 +44,19 @@ pub fn delivered_tensions<const N: usize>(
         .component_div(&machine.spool_radius)
 }
 
+/// The largest tension each motor can hold with torque `torque_max` after its own inertia and
+/// damping: eq. (3) solved for τ at T_i = T_max, τ_max,i = (T_max − c_m β̇_i − I_p β̈_i) / r_p.
+/// β̇ and β̈ come from the kinematics, so the bound is known before the tensions are solved.
+/// Below τ_min (a motor that cannot even hold the least tension) the sample is infeasible.
+pub fn motor_tension_bound<const N: usize>(
+    machine: &Machine<N>,
+    torque_max: f64,
+    speeds: &PerWire<N>,
+    accels: &PerWire<N>,
+) -> PerWire<N> {
+    delivered_tensions(machine, &PerWire::repeat(torque_max), speeds, accels)
+}
+
 /// How β̈ is obtained.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum SpoolAcceleration {

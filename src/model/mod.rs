@@ -48,6 +48,10 @@ pub struct Step<const N: usize> {
     /// The wrench the wires exert, M ẍ − g − W (eq. 24).
     pub required: Wrench,
     pub solution: TensionSolution<N>,
+    /// With `limits.motor_torque_max`: the tension each motor can hold at this sample,
+    /// (T_max − c_m β̇ − I_p β̈)/r_p (eq. 3, [`dynamics::motor_tension_bound`]); the solve's
+    /// upper bound of wire i is min(τ_max, this) ([`Step::upper_bound`]).
+    pub motor_bound: Option<PerWire<N>>,
     /// Motor torques T (eq. 3): what the drives must deliver.
     pub torques: PerWire<N>,
     /// The wrench the platform feels that the plan did not foresee: Jᵀτ_delivered − (M ẍ − g − W)
@@ -86,9 +90,80 @@ impl<const N: usize> Default for Step<N> {
                 violation: 0.0,
                 unbalanced: Wrench::zeros(),
             },
+            motor_bound: None,
             torques: z,
             unbalanced: Wrench::zeros(),
             peak: Peak::default(),
+        }
+    }
+}
+
+/// The bound a wire's margin is measured to ([`Step::binding_bound`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub enum BindingBound {
+    /// 1: τ_min.
+    TensionMin = 1,
+    /// 2: the rope's τ_max (`limits.tension_max`).
+    TensionMax = 2,
+    /// 3: the motor's torque limit (`limits.motor_torque_max`), below τ_max there.
+    MotorTorque = 3,
+}
+
+impl BindingBound {
+    /// 1 τ_min, 2 τ_max, 3 the motor's torque (the FMU output `tensions.bindingBound`).
+    pub const fn code(self) -> u8 {
+        self as u8
+    }
+
+    /// The scenario keys' spelling: "tension_min", "tension_max" or "motor_torque_max".
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::TensionMin => "tension_min",
+            Self::TensionMax => "tension_max",
+            Self::MotorTorque => "motor_torque_max",
+        }
+    }
+}
+
+impl<const N: usize> Step<N> {
+    /// The upper tension bound of wire `i` at this sample: `limits.max`, or the motor's bound
+    /// where that is lower ([`Step::motor_bound`]).
+    pub fn upper_bound(&self, limits: &tensions::TensionLimits, i: usize) -> f64 {
+        self.motor_bound.map_or(limits.max, |b| b[i].min(limits.max))
+    }
+
+    /// Wire `i`'s upper bound at this sample is the motor's (below the rope's τ_max).
+    pub fn motor_limited(&self, limits: &tensions::TensionLimits, i: usize) -> bool {
+        self.motor_bound.is_some_and(|b| b[i] < limits.max)
+    }
+
+    /// The least headroom to an upper bound, min_i (τ_max,i − τ_i) (negative where one is
+    /// broken), its wire, and whose bound that is: the rope's τ_max or the motor's.
+    pub fn upper_headroom(&self, limits: &tensions::TensionLimits) -> (f64, usize, BindingBound) {
+        let mut best = (f64::INFINITY, 0);
+        for (i, t) in self.solution.tensions.iter().enumerate() {
+            let h = self.upper_bound(limits, i) - t;
+            if h < best.0 {
+                best = (h, i);
+            }
+        }
+        let bound =
+            if self.motor_limited(limits, best.1) { BindingBound::MotorTorque } else { BindingBound::TensionMax };
+        (best.0, best.1, bound)
+    }
+
+    /// The bound that sets the margin: that of the binding wire nearest to (or furthest
+    /// beyond) its tension, τ_min on a tie.
+    pub fn binding_bound(&self, limits: &tensions::TensionLimits) -> BindingBound {
+        let i = self.solution.binding_wire;
+        let t = self.solution.tensions[i];
+        if t - limits.min <= self.upper_bound(limits, i) - t {
+            BindingBound::TensionMin
+        } else if self.motor_limited(limits, i) {
+            BindingBound::MotorTorque
+        } else {
+            BindingBound::TensionMax
         }
     }
 }
@@ -256,22 +331,19 @@ impl<const N: usize> Simulation<N> {
         if !finite(required.as_slice()) {
             return Err(ModelError::NonFiniteResult { t, what: "the wrench on the platform" });
         }
-        let solution =
-            tensions::solve_objective(&wires.jacobian, &required, &p.limits, p.objective, p.infeasible, p.rho)
-                .map_err(|e| match e {
-                    tensions::SolveError::Singular { condition } => ModelError::Singular { t, condition },
-                    tensions::SolveError::IterationLimit => ModelError::SolverIterationLimit { t },
-                })?;
-        let spool_speeds = dynamics::spool_speeds(&p.machine, &length_rates);
+        let solution = match p.motor_torque_max {
+            None => tensions::solve_objective(&wires.jacobian, &required, &p.limits, p.objective, p.infeasible, p.rho),
+            Some(t_max) => self.solve_motor_limited(t, &wires, &motion, &length_rates, &required, t_max),
+        }
+        .map_err(|e| match e {
+            tensions::SolveError::Singular { condition } => ModelError::Singular { t, condition },
+            tensions::SolveError::IterationLimit => ModelError::SolverIterationLimit { t },
+        })?;
         let initial = if h.count == 0 { wires.lengths } else { h.initial_lengths };
         let spool_angles = dynamics::spool_angles(&p.machine, &wires.lengths, &initial);
-        let spool_accels = match p.spool_acceleration {
-            SpoolAcceleration::BackwardDifference if h.count == 0 => PerWire::zeros(),
-            SpoolAcceleration::BackwardDifference => (spool_speeds - h.last_spool_speeds) / (t - h.last_time),
-            SpoolAcceleration::Analytic => {
-                -wires.length_accelerations(&motion.twist, &motion.accel).component_div(&p.machine.spool_radius)
-            }
-        };
+        let (spool_speeds, spool_accels) = self.spool_rates(t, &wires, &motion, &length_rates);
+        let motor_bound =
+            p.motor_torque_max.map(|m| dynamics::motor_tension_bound(&p.machine, m, &spool_speeds, &spool_accels));
         let torques = dynamics::motor_torques(&p.machine, &solution.tensions, &spool_speeds, &spool_accels);
         if !(finite(solution.tensions.as_slice()) && finite(torques.as_slice())) {
             return Err(ModelError::NonFiniteResult { t, what: "a wire tension or motor torque" });
@@ -315,11 +387,54 @@ impl<const N: usize> Simulation<N> {
             external: *external,
             required,
             solution,
+            motor_bound,
             torques,
             unbalanced,
             peak,
         };
         Ok(())
+    }
+
+    /// Spool speeds β̇ (eq. 4) and accelerations β̈ (eq. 5, or analytic) at `t`.
+    #[inline(always)]
+    fn spool_rates(
+        &self,
+        t: f64,
+        wires: &Wires<N>,
+        motion: &PlatformMotion,
+        length_rates: &PerWire<N>,
+    ) -> (PerWire<N>, PerWire<N>) {
+        let (p, h) = (&self.params, &self.history);
+        let speeds = dynamics::spool_speeds(&p.machine, length_rates);
+        let accels = match p.spool_acceleration {
+            SpoolAcceleration::BackwardDifference if h.count == 0 => PerWire::zeros(),
+            SpoolAcceleration::BackwardDifference => (speeds - h.last_spool_speeds) / (t - h.last_time),
+            SpoolAcceleration::Analytic => {
+                -wires.length_accelerations(&motion.twist, &motion.accel).component_div(&p.machine.spool_radius)
+            }
+        };
+        (speeds, accels)
+    }
+
+    /// The solve with the motors' bounds: τ_max,i = min(τ_max, (T_max − c_m β̇_i − I_p β̈_i)/r_p)
+    /// (eq. 3). Cold: only runs with `limits.motor_torque_max` take it, and the step's own
+    /// β̇, β̈ come after the solve (the same values: [`Simulation::spool_rates`] is pure).
+    #[cold]
+    #[inline(never)]
+    fn solve_motor_limited(
+        &self,
+        t: f64,
+        wires: &Wires<N>,
+        motion: &PlatformMotion,
+        length_rates: &PerWire<N>,
+        required: &Wrench,
+        torque_max: f64,
+    ) -> Result<TensionSolution<N>, tensions::SolveError> {
+        let p = &self.params;
+        let (speeds, accels) = self.spool_rates(t, wires, motion, length_rates);
+        let bound = dynamics::motor_tension_bound(&p.machine, torque_max, &speeds, &accels);
+        let limits = tensions::WireLimits::with_upper(&p.limits, &bound);
+        tensions::solve_objective(&wires.jacobian, required, &limits, p.objective, p.infeasible, p.rho)
     }
 
     /// Jᵀτ_delivered − w_required for drive torques `delivered` (cold: only coupled runs with

@@ -210,6 +210,10 @@ pub struct LimitSpec {
     /// "max-margin" (the largest distance to the nearest bound) or "min-max" (the smallest
     /// largest tension).
     pub objective: ObjectiveSpec,
+    /// T_max (N·m), optional: the largest torque of each motor. Given, the upper tension bound
+    /// of wire i at each sample is what its motor can give after its own inertia and damping,
+    /// (T_max − c_m β̇_i − I_p β̈_i)/r_p (eq. 3), where that is below `tension_max`.
+    pub motor_torque_max: Option<f64>,
 }
 
 /// `limits.objective`.
@@ -343,6 +347,7 @@ impl Default for LimitSpec {
             safety_factor: 3.0,
             infeasible: InfeasibleSpec::Bounded,
             objective: ObjectiveSpec::LeastNorm,
+            motor_torque_max: None,
         }
     }
 }
@@ -368,6 +373,9 @@ pub struct Params<const N: usize> {
     pub infeasible: Infeasible,
     /// Which tensions within the bounds the solve picks.
     pub objective: Objective,
+    /// T_max (N·m): each motor's torque limit, which lowers the upper tension bounds
+    /// ([`motor_tension_bound`](super::dynamics::motor_tension_bound)); `None`: τ_max alone.
+    pub motor_torque_max: Option<f64>,
     /// ρ, the mean attachment radius: the length that weighs the moment residual of
     /// [`Infeasible::Bounded`] against the forces (m).
     pub rho: f64,
@@ -530,6 +538,9 @@ impl Scenario {
             self.limits.tension_max > self.limits.tension_min,
             &format!("must exceed the minimum tension ({} N)", self.limits.tension_min),
         )?;
+        if let Some(t) = self.limits.motor_torque_max {
+            positive("limits.motor_torque_max", t)?;
+        }
         check(
             "limits.safety_factor",
             self.limits.safety_factor,
@@ -623,6 +634,7 @@ impl Scenario {
                 ObjectiveSpec::MaxMargin => Objective::MaxMargin,
                 ObjectiveSpec::MinMax => Objective::MinMax,
             },
+            motor_torque_max: self.limits.motor_torque_max,
             rho,
             spool_acceleration: match self.simulation.spool_acceleration {
                 SpoolAccelerationSpec::BackwardDifference => SpoolAcceleration::BackwardDifference,
