@@ -167,9 +167,13 @@ fn check_with<const N: usize, L: Bounds<N>>(
         let Some((oracle, tau)) = clarabel_lp(&j, &w, &lim, obj) else { continue };
         t.compared += 1;
         if obj == Objective::LeastNorm {
-            // Strictly convex: one minimizer, which Clarabel finds to its tolerance.
+            // Strictly convex: one minimizer, which Clarabel's QP finds to ≈1e-6 (as in
+            // tests/tensions.rs); ours, within the bounds, is never longer than Clarabel's.
             let d = (ours.tensions - tau).amax() / scale;
-            assert!(d <= 1e-6, "N = {N}, case {case}: least-norm τ differs from Clarabel's by {d:.2e}·τ_max");
+            assert!(d <= 1e-5, "N = {N}, case {case}: least-norm τ differs from Clarabel's by {d:.2e}·τ_max");
+            assert!(v <= oracle + 1e-7 * scale, "N = {N}, case {case}: ‖τ‖ = {v} > Clarabel's {oracle}");
+            t.max_diff = t.max_diff.max(d);
+            continue;
         }
         let diff = (v - oracle).abs() / scale;
         t.max_diff = t.max_diff.max(diff);

@@ -331,19 +331,31 @@ impl<const N: usize> Simulation<N> {
         if !finite(required.as_slice()) {
             return Err(ModelError::NonFiniteResult { t, what: "the wrench on the platform" });
         }
-        let solution = match p.motor_torque_max {
-            None => tensions::solve_objective(&wires.jacobian, &required, &p.limits, p.objective, p.infeasible, p.rho),
-            Some(t_max) => self.solve_motor_limited(t, &wires, &motion, &length_rates, &required, t_max),
-        }
-        .map_err(|e| match e {
+        let spool_speeds = dynamics::spool_speeds(&p.machine, &length_rates);
+        let initial = if h.count == 0 { wires.lengths } else { h.initial_lengths };
+        let spool_angles = dynamics::spool_angles(&p.machine, &wires.lengths, &initial);
+        let spool_accels = match p.spool_acceleration {
+            SpoolAcceleration::BackwardDifference if h.count == 0 => PerWire::zeros(),
+            SpoolAcceleration::BackwardDifference => (spool_speeds - h.last_spool_speeds) / (t - h.last_time),
+            SpoolAcceleration::Analytic => {
+                -wires.length_accelerations(&motion.twist, &motion.accel).component_div(&p.machine.spool_radius)
+            }
+        };
+        // β̇ and β̈ come from the kinematics: the motors' bound is known before the solve.
+        let (solution, motor_bound) = match p.motor_torque_max {
+            None => (
+                tensions::solve_objective(&wires.jacobian, &required, &p.limits, p.objective, p.infeasible, p.rho),
+                None,
+            ),
+            Some(t_max) => {
+                let (s, bound) = self.solve_motor_limited(&wires, &required, t_max, &spool_speeds, &spool_accels);
+                (s, Some(bound))
+            }
+        };
+        let solution = solution.map_err(|e| match e {
             tensions::SolveError::Singular { condition } => ModelError::Singular { t, condition },
             tensions::SolveError::IterationLimit => ModelError::SolverIterationLimit { t },
         })?;
-        let initial = if h.count == 0 { wires.lengths } else { h.initial_lengths };
-        let spool_angles = dynamics::spool_angles(&p.machine, &wires.lengths, &initial);
-        let (spool_speeds, spool_accels) = self.spool_rates(t, &wires, &motion, &length_rates);
-        let motor_bound =
-            p.motor_torque_max.map(|m| dynamics::motor_tension_bound(&p.machine, m, &spool_speeds, &spool_accels));
         let torques = dynamics::motor_torques(&p.machine, &solution.tensions, &spool_speeds, &spool_accels);
         if !(finite(solution.tensions.as_slice()) && finite(torques.as_slice())) {
             return Err(ModelError::NonFiniteResult { t, what: "a wire tension or motor torque" });
@@ -395,46 +407,22 @@ impl<const N: usize> Simulation<N> {
         Ok(())
     }
 
-    /// Spool speeds β̇ (eq. 4) and accelerations β̈ (eq. 5, or analytic) at `t`.
-    #[inline(always)]
-    fn spool_rates(
-        &self,
-        t: f64,
-        wires: &Wires<N>,
-        motion: &PlatformMotion,
-        length_rates: &PerWire<N>,
-    ) -> (PerWire<N>, PerWire<N>) {
-        let (p, h) = (&self.params, &self.history);
-        let speeds = dynamics::spool_speeds(&p.machine, length_rates);
-        let accels = match p.spool_acceleration {
-            SpoolAcceleration::BackwardDifference if h.count == 0 => PerWire::zeros(),
-            SpoolAcceleration::BackwardDifference => (speeds - h.last_spool_speeds) / (t - h.last_time),
-            SpoolAcceleration::Analytic => {
-                -wires.length_accelerations(&motion.twist, &motion.accel).component_div(&p.machine.spool_radius)
-            }
-        };
-        (speeds, accels)
-    }
-
     /// The solve with the motors' bounds: τ_max,i = min(τ_max, (T_max − c_m β̇_i − I_p β̈_i)/r_p)
-    /// (eq. 3). Cold: only runs with `limits.motor_torque_max` take it, and the step's own
-    /// β̇, β̈ come after the solve (the same values: [`Simulation::spool_rates`] is pure).
+    /// (eq. 3), and that motor bound (cold: only runs with `limits.motor_torque_max` take it).
     #[cold]
     #[inline(never)]
     fn solve_motor_limited(
         &self,
-        t: f64,
         wires: &Wires<N>,
-        motion: &PlatformMotion,
-        length_rates: &PerWire<N>,
         required: &Wrench,
         torque_max: f64,
-    ) -> Result<TensionSolution<N>, tensions::SolveError> {
+        speeds: &PerWire<N>,
+        accels: &PerWire<N>,
+    ) -> (Result<TensionSolution<N>, tensions::SolveError>, PerWire<N>) {
         let p = &self.params;
-        let (speeds, accels) = self.spool_rates(t, wires, motion, length_rates);
-        let bound = dynamics::motor_tension_bound(&p.machine, torque_max, &speeds, &accels);
+        let bound = dynamics::motor_tension_bound(&p.machine, torque_max, speeds, accels);
         let limits = tensions::WireLimits::with_upper(&p.limits, &bound);
-        tensions::solve_objective(&wires.jacobian, required, &limits, p.objective, p.infeasible, p.rho)
+        (tensions::solve_objective(&wires.jacobian, required, &limits, p.objective, p.infeasible, p.rho), bound)
     }
 
     /// Jᵀτ_delivered − w_required for drive torques `delivered` (cold: only coupled runs with
