@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CableCut" guid="{76438560-b64a-19c9-795b-848e14b75bd5}" description="Planar 4-wire parallel manipulator machining an oblique cut (Agahi &amp; Notash): platform trajectory, Merchant cutting forces, least-norm wire tensions within bounds, motor torques, wire rope recommendation" author="cablecut" version="0.1.0" generationTool="cablecut fmu packager 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CableCut" guid="{7c378f59-fdb4-777b-1891-a6720ac49001}" description="Planar 4-wire parallel manipulator machining an oblique cut (Agahi &amp; Notash): platform trajectory, Merchant cutting forces, least-norm wire tensions within bounds, motor torques, wire rope recommendation" author="cablecut" version="0.1.0" generationTool="cablecut fmu packager 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CableCut" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -542,6 +542,36 @@
     <ScalarVariable name="tensions.objective" valueReference="155" description="which tensions among those within [tension.min, tension.max] that balance the wrench: 0 least 2-norm (the paper&apos;s); 1 max-margin, the largest min_i min(tau_i - tension.min, tension.max - tau_i); 2 min-max, the smallest largest tension; ties to least |tau|. Where infeasible, tensions.infeasible decides" causality="parameter" variability="tunable">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="motor.torqueMax" valueReference="156" description="T_max: largest torque of each motor; the upper tension bound of wire i becomes min(tension.max, (T_max - c_m dbeta_i/dt - I_p d2beta_i/dt2)/r_p) (eq. 3), what the motor can give after its own inertia and damping. 0: no motor bound (tension.max alone)" causality="parameter" variability="tunable">
+      <Real unit="N.m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wire[1].tensionMax" valueReference="157" description="upper tension bound of wire 1 at this sample: tension.max, or the motor&apos;s (T_max - c_m dbeta_1/dt - I_p d2beta_1/dt2)/r_p where that is lower" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wire[1].motorLimited" valueReference="158" description="the upper bound of wire 1 is the motor&apos;s torque limit (below tension.max), not the rope&apos;s" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="wire[2].tensionMax" valueReference="159" description="upper tension bound of wire 2 at this sample: tension.max, or the motor&apos;s (T_max - c_m dbeta_2/dt - I_p d2beta_2/dt2)/r_p where that is lower" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wire[2].motorLimited" valueReference="160" description="the upper bound of wire 2 is the motor&apos;s torque limit (below tension.max), not the rope&apos;s" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="wire[3].tensionMax" valueReference="161" description="upper tension bound of wire 3 at this sample: tension.max, or the motor&apos;s (T_max - c_m dbeta_3/dt - I_p d2beta_3/dt2)/r_p where that is lower" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wire[3].motorLimited" valueReference="162" description="the upper bound of wire 3 is the motor&apos;s torque limit (below tension.max), not the rope&apos;s" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="wire[4].tensionMax" valueReference="163" description="upper tension bound of wire 4 at this sample: tension.max, or the motor&apos;s (T_max - c_m dbeta_4/dt - I_p d2beta_4/dt2)/r_p where that is lower" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wire[4].motorLimited" valueReference="164" description="the upper bound of wire 4 is the motor&apos;s torque limit (below tension.max), not the rope&apos;s" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="tensions.bindingBound" valueReference="165" description="the bound tensions.margin is measured to, of tensions.bindingWire: 1 tension.min, 2 tension.max, 3 the motor&apos;s torque limit (motor.torqueMax)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -621,6 +651,15 @@
       <Unknown index="153" dependencies="59 60 61 62 63 64 65 66 67 68 69 70 71 131"/>
       <Unknown index="154" dependencies="59 60 61 62 63 64 65 66 67 68 69 70 71 131"/>
       <Unknown index="155" dependencies="59 60 61 62 63 64 65 66 67 68 69 70 71 131"/>
+      <Unknown index="158" dependencies="59 60 61 62 63 64 65 66 67 68 131"/>
+      <Unknown index="159" dependencies="59 60 61 62 63 64 65 66 67 68 131"/>
+      <Unknown index="160" dependencies="59 60 61 62 63 64 65 66 67 68 131"/>
+      <Unknown index="161" dependencies="59 60 61 62 63 64 65 66 67 68 131"/>
+      <Unknown index="162" dependencies="59 60 61 62 63 64 65 66 67 68 131"/>
+      <Unknown index="163" dependencies="59 60 61 62 63 64 65 66 67 68 131"/>
+      <Unknown index="164" dependencies="59 60 61 62 63 64 65 66 67 68 131"/>
+      <Unknown index="165" dependencies="59 60 61 62 63 64 65 66 67 68 131"/>
+      <Unknown index="166" dependencies="59 60 61 62 63 64 65 66 67 68 69 70 71 131"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="72"/>
@@ -699,6 +738,15 @@
       <Unknown index="153"/>
       <Unknown index="154"/>
       <Unknown index="155"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -17,6 +17,7 @@ use crate::model::math::PerWire;
 use crate::model::math::{Vec2, Wrench};
 use crate::model::scenario::{Degrees, InfeasibleSpec, ObjectiveSpec, SpoolAccelerationSpec};
 use crate::model::stiffness::{self, Analysis};
+use crate::model::tensions::TensionLimits;
 use crate::model::trajectory::ToolPath;
 use crate::model::wire_rope::{Catalogue, Family, required_breaking_strength};
 use crate::model::{Feedback, ModelError, Peak, Scenario, Simulation, Step};
@@ -276,6 +277,7 @@ impl Model for CableCut {
             TensionMin => s.limits.tension_min,
             TensionMax => s.limits.tension_max,
             SafetyFactor => s.limits.safety_factor,
+            MotorTorqueMax => s.limits.motor_torque_max.unwrap_or(0.0),
             // As set (validated at initialization), else the installed rope's.
             AxialRigidity => s.wire.axial_rigidity.or_else(|| s.axial_rigidity().ok())?,
             Input(i) => self.inputs.get(i),
@@ -331,6 +333,7 @@ impl Model for CableCut {
             TensionMin => s.limits.tension_min = v,
             TensionMax => s.limits.tension_max = v,
             SafetyFactor => s.limits.safety_factor = v,
+            MotorTorqueMax => s.limits.motor_torque_max = (v > 0.0).then_some(v),
             AxialRigidity => (s.wire.axial_rigidity, s.wire.installed) = (Some(v), None),
             _ => return Err(no_value(var)),
         }
@@ -361,6 +364,7 @@ impl Model for CableCut {
             },
             Key::BindingWire => self.output().solution.binding_wire as i32 + 1,
             Key::PeakWire => self.output().peak.wire as i32 + 1,
+            Key::BindingBound => i32::from(self.output().binding_bound(&self.sim.params.limits).code()),
             _ => return None,
         })
     }
@@ -402,6 +406,7 @@ impl Model for CableCut {
             Key::DriveFeedback => self.fmu.drive_feedback,
             Key::CutActive => self.output().contact.active,
             Key::Feasible => self.output().solution.feasible,
+            Key::MotorLimited(k) => self.output().motor_limited(&self.sim.params.limits, k),
             _ => return None,
         })
     }
@@ -486,7 +491,7 @@ impl Model for CableCut {
         }
         if !self.steps[back].solution.feasible && self.fmu.stop_on_infeasible {
             self.sim.history = saved;
-            return Err(Failure::discard(infeasible_text(&self.steps[back])));
+            return Err(Failure::discard(infeasible_text(&self.steps[back], &self.sim.params.limits)));
         }
         self.extrapolated = if self.fmu.path_source == PathSource::Planned { None } else { Some(tip) };
         self.front = !self.front;
@@ -680,7 +685,7 @@ impl CableCut {
         if !feasible {
             status = fmi2Status::fmi2Warning;
             if self.was_feasible {
-                cx.log.log(fmi2Status::fmi2Warning, &infeasible_text(step));
+                cx.log.log(fmi2Status::fmi2Warning, &infeasible_text(step, &self.sim.params.limits));
             }
         } else if !self.was_feasible && cx.log.events_on() {
             cx.log.event(&format!("t = {} s: tensions feasible again", step.time));
@@ -741,6 +746,7 @@ impl CableCut {
             WrenchFy => o.required.y,
             WrenchMz => o.required.z,
             Margin => sol.margin,
+            UpperBound(k) => o.upper_bound(&self.sim.params.limits, k),
             Violation => sol.violation,
             Lambda => sol.lambda[0],
             // An unbounded end of the interval reads as ±f64::MAX: outputs are always finite.
@@ -775,18 +781,30 @@ impl CableCut {
 
 /// "t = … s: no tensions within [τ_min, τ_max] balance the wrench; …": what the tensions
 /// returned do instead (leave a residual, or break a bound).
-fn infeasible_text(step: &Step<WIRES>) -> String {
+fn infeasible_text(step: &Step<WIRES>, limits: &TensionLimits) -> String {
     let s = &step.solution;
     let r = &s.unbalanced;
+    // A motor that cannot hold even tension.min makes the sample infeasible by itself.
+    let motor = (0..WIRES)
+        .find(|&i| step.upper_bound(limits, i) < limits.min)
+        .map(|i| {
+            format!(
+                "; motor {} cannot hold tension.min = {} N here (it gives at most {:.3} N after its inertia and damping, motor.torqueMax)",
+                i + 1,
+                limits.min,
+                step.upper_bound(limits, i)
+            )
+        })
+        .unwrap_or_default();
     if *r != crate::model::math::Wrench::zeros() {
         return format!(
-            "t = {} s: no wire tensions within the bounds balance the wrench (path outside what the wires can do); tensions held within the bounds leave ({:.3} N, {:.3} N, {:.3} N.m) unbalanced (wrench.unbalanced)",
+            "t = {} s: no wire tensions within the bounds balance the wrench (path outside what the wires can do); tensions held within the bounds leave ({:.3} N, {:.3} N, {:.3} N.m) unbalanced (wrench.unbalanced){motor}",
             step.time, -r.x, -r.y, -r.z
         );
     }
     let k = s.binding_wire;
     format!(
-        "t = {} s: no wire tensions within the bounds balance the wrench (path outside what the wires can do); closest tensions leave wire {} at {:.3} N, {:.3} N beyond its bound",
+        "t = {} s: no wire tensions within the bounds balance the wrench (path outside what the wires can do); closest tensions leave wire {} at {:.3} N, {:.3} N beyond its bound{motor}",
         step.time,
         k + 1,
         s.tensions[k],

@@ -181,6 +181,13 @@ pub enum Key {
     ToolDeflectionX,
     ToolDeflectionY,
     DepthError,
+    // Bounds from the motors (issue 13)
+    MotorTorqueMax,
+    /// The upper tension bound of wire i at the sample.
+    UpperBound(usize),
+    /// Wire i's upper bound is the motor's.
+    MotorLimited(usize),
+    BindingBound,
 }
 
 /// The units of the XML's `<UnitDefinitions>`, in order.
@@ -622,6 +629,38 @@ pub fn table() -> Vec<Variable> {
         .range(0.0, 2.0)
         .tunable()
         .field("limits.objective");
+
+    // Bounds from the motors (issue 13), after the rows above so that their value references stay.
+    t.param("motor.torqueMax", NM, MotorTorqueMax, "T_max: largest torque of each motor; the upper tension bound of wire i becomes min(tension.max, (T_max - c_m dbeta_i/dt - I_p d2beta_i/dt2)/r_p) (eq. 3), what the motor can give after its own inertia and damping. 0: no motor bound (tension.max alone)")
+        .min(0.0)
+        .tunable()
+        .field("limits.motor_torque_max");
+    for i in 0..WIRES {
+        let w = i + 1;
+        t.output(
+            format!("wire[{w}].tensionMax"),
+            N,
+            UpperBound(i),
+            Deps::Cut,
+            format!("upper tension bound of wire {w} at this sample: tension.max, or the motor's (T_max - c_m dbeta_{w}/dt - I_p d2beta_{w}/dt2)/r_p where that is lower"),
+        );
+        t.output(
+            format!("wire[{w}].motorLimited"),
+            One,
+            MotorLimited(i),
+            Deps::Cut,
+            format!("the upper bound of wire {w} is the motor's torque limit (below tension.max), not the rope's"),
+        )
+        .typed(Type::Boolean);
+    }
+    t.output(
+        "tensions.bindingBound",
+        One,
+        BindingBound,
+        Deps::All,
+        "the bound tensions.margin is measured to, of tensions.bindingWire: 1 tension.min, 2 tension.max, 3 the motor's torque limit (motor.torqueMax)",
+    )
+    .typed(Type::Integer);
     t.finish()
 }
 
