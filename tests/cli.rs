@@ -433,3 +433,37 @@ fn tension_objectives() {
     assert!(!run.status.success());
     assert!(text(&run.stderr).contains("objective"), "{}", text(&run.stderr));
 }
+
+/// `limits.motor_torque_max`: the summary says where the motor's bound, not the rope's, bound
+/// the tensions, and reports the samples it makes infeasible with the first one's time.
+#[test]
+fn motor_torque_limit_in_the_summary() {
+    let (run, out) = simulate_file("motor", "[limits]\nmotor_torque_max = 700.0\n", &[]);
+    assert!(run.status.success(), "stderr: {}", text(&run.stderr));
+    let s: Value = serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s["motor_torque_max_nm"], 700.0);
+    assert_eq!(s["all_feasible"], false);
+    assert_eq!(s["first_infeasible_s"].as_f64(), Some(5.94));
+    assert_eq!(s["min_headroom_bound"], "motor_torque_max");
+    let m = &s["motor"];
+    assert_eq!(m["binding_samples"], s["infeasible_samples"]);
+    assert!((m["least_headroom_torque_nm"].as_f64().unwrap() - 700.0).abs() < 1e-9);
+    assert_eq!(m["below_min_samples"], 0);
+    let stdout = text(&run.stdout);
+    assert!(stdout.contains("motor:    T_max = 700 N·m"), "{stdout}");
+    assert!(stdout.contains("to motor_torque_max"), "{stdout}");
+    let (header, _) = csv(&out);
+    assert!(header.iter().any(|h| h == "motor_bound_4_n") && header.last().unwrap() == "binding_bound");
+
+    let (weak, out) = simulate_file("motor_weak", "[limits]\nmotor_torque_max = 0.05\n", &[]);
+    assert!(weak.status.success(), "stderr: {}", text(&weak.stderr));
+    let s: Value = serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s["first_infeasible_s"].as_f64(), Some(0.0));
+    assert_eq!(s["motor"]["below_min_samples"], 1001);
+    assert_eq!(s["motor"]["first_below_min_s"].as_f64(), Some(0.0));
+    assert!(text(&weak.stdout).contains("MOTOR TOO WEAK at 1001 samples"));
+
+    let (bad, _) = simulate_file("motor_bad", "[limits]\nmotor_torque_max = -1.0\n", &[]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(text(&bad.stderr).contains("limits.motor_torque_max"), "{}", text(&bad.stderr));
+}

@@ -199,6 +199,7 @@ fn run<const N: usize>(scenario: &Scenario) -> Result<Run, Failure> {
     let cut_force = cutting.cutting_force(wp.depth, u_t);
     let thrust_force = cut_force * cutting.thrust_ratio();
     let (safety_factor, family, limits) = (params.safety_factor, params.family, params.limits);
+    let motor_torque_max = params.motor_torque_max;
     let (depth_of_cut, axial_rigidity) = (wp.depth, params.axial_rigidity);
     let mut sim = Simulation::new(params);
     let mut samples = Vec::new();
@@ -208,7 +209,7 @@ fn run<const N: usize>(scenario: &Scenario) -> Result<Run, Failure> {
         let step = sim.evaluate(t, &tip, u_t, &Wrench::zeros()).map_err(|e| Failure::Run(e.to_string()))?;
         let analysis = stiffness::analyze(&sim.params, &step)
             .ok_or_else(|| Failure::Run(format!("t = {} s: a wire has zero length, no stiffness", secs(t))))?;
-        samples.push(Sample::from_step(&step, &analysis));
+        samples.push(Sample::from_step(&step, &analysis, &limits));
         peak = (step.peak.tension, step.peak.wire, step.peak.time);
         sim.commit(&step);
     }
@@ -221,6 +222,7 @@ fn run<const N: usize>(scenario: &Scenario) -> Result<Run, Failure> {
         safety_factor,
         family,
         tension_limits: (limits.min, limits.max),
+        motor_torque_max,
         objective: scenario.limits.objective.name(),
         material: scenario.material.name.clone(),
         specific_energy: u_t,
@@ -278,6 +280,39 @@ pub(crate) fn secs(t: f64) -> String {
     if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
 }
 
+/// The summary's lines on the motors' torque limit T_max: where their bound was tighter than
+/// tension_max, where it bound, the least headroom, and any sample a motor cannot hold τ_min.
+fn print_motor(t_max: f64, m: &record::MotorOut, s: &Summary) {
+    let headroom = match (m.least_headroom_n, m.least_headroom_wire, m.least_headroom_time_s) {
+        (Some(h), Some(w), Some(t)) => format!(
+            "; least headroom {} N (wire {w} at t = {} s, T = {} N·m)",
+            fixed(h, 3),
+            secs(t),
+            fixed(m.least_headroom_torque_nm.unwrap_or(0.0), 3)
+        ),
+        _ => String::new(),
+    };
+    println!(
+        "motor:    T_max = {t_max} N·m: its bound is below tension_max at {} of {} samples and binds at {}{headroom}",
+        m.limited_samples, s.samples, m.binding_samples
+    );
+    println!(
+        "          lowest motor bound {} N (wire {} at t = {} s)",
+        fixed(m.lowest_bound_n, 3),
+        m.lowest_bound_wire,
+        secs(m.lowest_bound_time_s)
+    );
+    if let (Some(t), Some(w)) = (m.first_below_min_s, m.first_below_min_wire) {
+        println!(
+            "          MOTOR TOO WEAK at {} sample{} (first wire {w} at t = {} s): its bound lies below tension_min = {} N, so no tensions exist there (infeasible)",
+            m.below_min_samples,
+            if m.below_min_samples == 1 { "" } else { "s" },
+            secs(t),
+            s.tension_min_n
+        );
+    }
+}
+
 /// The human summary on stdout.
 /// `paper`: this is the paper's scenario, so its reported values are quoted for comparison.
 fn print_summary(run: &Run, s: &Summary, written: &[PathBuf], paper: bool) {
@@ -330,12 +365,14 @@ fn print_summary(run: &Run, s: &Summary, written: &[PathBuf], paper: bool) {
     );
     if s.all_feasible {
         println!(
-            "limits:   feasible at every sample within [{}, {}] N; min margin {} N (wire {} at t = {} s)",
+            "limits:   feasible at every sample within [{}, {}] N{}; min margin {} N (wire {} at t = {} s, to {})",
             s.tension_min_n,
             s.tension_max_n,
+            if s.motor.is_some() { " and the motors' torque limit" } else { "" },
             fixed(s.min_margin_n, 3),
             s.min_margin_wire,
-            secs(s.min_margin_time_s)
+            secs(s.min_margin_time_s),
+            s.min_margin_bound
         );
     } else {
         let instead = if s.max_violation_n > 0.0 {
@@ -348,13 +385,24 @@ fn print_summary(run: &Run, s: &Summary, written: &[PathBuf], paper: bool) {
             )
         };
         println!(
-            "limits:   INFEASIBLE at {} of {} samples (first at t = {} s): no tensions within [{}, {}] N balance the wrench there; {instead}",
+            "limits:   INFEASIBLE at {} of {} samples (first at t = {} s): no tensions within [{}, {}] N{} balance the wrench there; {instead}",
             s.infeasible_samples,
             s.samples,
             s.first_infeasible_s.map_or("?".into(), secs),
             s.tension_min_n,
             s.tension_max_n,
+            if s.motor.is_some() { " and the motors' torque limit" } else { "" },
         );
+    }
+    println!(
+        "          least headroom to an upper bound {} N (wire {} at t = {} s), to {}",
+        fixed(s.min_headroom_n, 3),
+        s.min_headroom_wire,
+        secs(s.min_headroom_time_s),
+        s.min_headroom_bound
+    );
+    if let (Some(t_max), Some(m)) = (s.motor_torque_max_nm, &s.motor) {
+        print_motor(t_max, m, s);
     }
     println!(
         "wire:     required breaking strength {} N (peak × safety factor {}){}",

@@ -3,9 +3,10 @@
 
 use std::fmt::Write as _;
 
-use cablecut::model::Step;
 use cablecut::model::stiffness::Analysis;
+use cablecut::model::tensions::TensionLimits;
 use cablecut::model::wire_rope::{self, Catalogue, Family};
+use cablecut::model::{BindingBound, Step};
 use serde::Serialize;
 
 /// One sample, with per-wire quantities as vectors (wire i at index i − 1).
@@ -32,6 +33,14 @@ pub struct Sample {
     /// 0-based.
     pub binding_wire: usize,
     pub violation: f64,
+    /// The bound `margin` is measured to (of `binding_wire`).
+    pub binding_bound: BindingBound,
+    /// The least headroom to an upper bound min_i (τ_max,i − τ_i) (N), its wire (0-based) and
+    /// whose bound that is ([`Step::upper_headroom`]).
+    pub headroom: (f64, usize, BindingBound),
+    /// With `limits.motor_torque_max`: the tension each motor can hold at this sample (N,
+    /// [`Step::motor_bound`]).
+    pub motor_bound: Option<Vec<f64>>,
     /// K = −∂w/∂q with the winches locked, upper triangle: xx, xy, xφ, yy, yφ, φφ (N/m,
     /// N/m, N/rad, N/m, N/rad, N·m/rad).
     pub stiffness: [f64; 6],
@@ -52,8 +61,9 @@ pub struct Sample {
 }
 
 impl Sample {
-    /// The sample of `s`, with `a` its stiffness analysis ([`cablecut::model::stiffness::analyze`]).
-    pub fn from_step<const N: usize>(s: &Step<N>, a: &Analysis) -> Self {
+    /// The sample of `s`, with `a` its stiffness analysis ([`cablecut::model::stiffness::analyze`]),
+    /// solved within `limits` (and the motors' bounds of `s`).
+    pub fn from_step<const N: usize>(s: &Step<N>, a: &Analysis, limits: &TensionLimits) -> Self {
         let v = |x: &cablecut::model::math::PerWire<N>| x.iter().copied().collect::<Vec<f64>>();
         Self {
             time: s.time,
@@ -73,6 +83,9 @@ impl Sample {
             margin: s.solution.margin,
             binding_wire: s.solution.binding_wire,
             violation: s.solution.violation,
+            binding_bound: s.binding_bound(limits),
+            headroom: s.upper_headroom(limits),
+            motor_bound: s.motor_bound.as_ref().map(v),
             stiffness: {
                 let k = &a.stiffness.total;
                 [k[(0, 0)], k[(0, 1)], k[(0, 2)], k[(1, 1)], k[(1, 2)], k[(2, 2)]]
@@ -149,6 +162,8 @@ pub struct Run {
     pub safety_factor: f64,
     pub family: Family,
     pub tension_limits: (f64, f64),
+    /// `limits.motor_torque_max` (N·m).
+    pub motor_torque_max: Option<f64>,
     /// `limits.objective`: "least-norm", "max-margin" or "min-max".
     pub objective: &'static str,
     pub material: String,
@@ -186,8 +201,9 @@ pub const STIFFNESS_COLUMNS: [&str; 18] = [
     "unbalanced_mz_nm",
 ];
 
-/// The CSV header: names with units.
-pub fn csv_header(n: usize) -> String {
+/// The CSV header: names with units; with motor bounds (`motor`), the columns
+/// `motor_bound_{i}_n` and `binding_bound` last.
+pub fn csv_header(n: usize, motor: bool) -> String {
     let mut cols: Vec<String> =
         ["time_s", "tip_x_m", "tip_y_m", "platform_x_m", "platform_y_m", "platform_phi_rad"].map(String::from).to_vec();
     for (name, unit) in [
@@ -214,13 +230,17 @@ pub fn csv_header(n: usize) -> String {
         .map(String::from),
     );
     cols.extend(STIFFNESS_COLUMNS.map(String::from));
+    if motor {
+        cols.extend((1..=n).map(|i| format!("motor_bound_{i}_n")));
+        cols.push("binding_bound".into());
+    }
     cols.join(",")
 }
 
 /// The whole time series as CSV, full precision (`{}` round-trips f64).
 pub fn csv(run: &Run) -> String {
     let mut out = String::with_capacity(run.samples.len() * (55 + 6 * run.wires) * 20);
-    out.push_str(&csv_header(run.wires));
+    out.push_str(&csv_header(run.wires, run.motor_torque_max.is_some()));
     out.push('\n');
     for s in &run.samples {
         let mut row: Vec<f64> = vec![s.time, s.tip[0], s.tip[1], s.platform[0], s.platform[1], s.platform[2]];
@@ -257,6 +277,12 @@ pub fn csv(run: &Run) -> String {
             .chain(&s.unbalanced)
         {
             let _ = write!(out, ",{v}");
+        }
+        if let Some(bound) = &s.motor_bound {
+            for v in bound {
+                let _ = write!(out, ",{v}");
+            }
+            let _ = write!(out, ",{}", s.binding_bound.code());
         }
         out.push('\n');
     }
@@ -323,6 +349,20 @@ pub struct Summary {
     pub min_margin_n: f64,
     pub min_margin_wire: usize,
     pub min_margin_time_s: f64,
+    /// The bound the least margin is measured to: "tension_min", "tension_max" or
+    /// "motor_torque_max" (the motor's torque limit, below tension_max there).
+    pub min_margin_bound: String,
+    /// The least headroom to an upper bound over the run, min over samples and wires of
+    /// τ_max,i − τ_i (N; negative where one is broken), its wire and time, and which upper
+    /// bound that was: "tension_max" (the rope's) or "motor_torque_max" (the motor's).
+    pub min_headroom_n: f64,
+    pub min_headroom_wire: usize,
+    pub min_headroom_time_s: f64,
+    pub min_headroom_bound: String,
+    /// `limits.motor_torque_max` (N·m); null without a motor bound.
+    pub motor_torque_max_nm: Option<f64>,
+    /// Where the motors' torque limit bounded the tensions; null without `motor_torque_max`.
+    pub motor: Option<MotorOut>,
     pub safety_factor: f64,
     pub required_breaking_strength_n: f64,
     pub recommended_wire: Option<RopeOut>,
@@ -342,6 +382,80 @@ pub struct Summary {
     pub max_abs_depth_error_m: Option<f64>,
     pub max_abs_depth_error_signed_m: Option<f64>,
     pub max_abs_depth_error_time_s: Option<f64>,
+}
+
+/// What the motors' torque limit did over the run (summary.json's `motor`). Wires are
+/// 1-based; the motor bound of wire i is (T_max − c_m β̇_i − I_p β̈_i)/r_p (eq. 3).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MotorOut {
+    /// Samples where some wire's motor bound lies below tension_max (the motor's bound is
+    /// the one the solve used for that wire).
+    pub limited_samples: usize,
+    /// Samples where some tension is at its motor's bound (within 1e-9 of it, relative): the
+    /// motor's torque limit, not the rope's, bound the tensions there.
+    pub binding_samples: usize,
+    /// The least headroom τ_max,i − τ_i over every sample and wire whose upper bound is the
+    /// motor's (N; negative where broken), its wire, time and motor torque there; null if no
+    /// motor bound ever lay below tension_max.
+    pub least_headroom_n: Option<f64>,
+    pub least_headroom_wire: Option<usize>,
+    pub least_headroom_time_s: Option<f64>,
+    pub least_headroom_torque_nm: Option<f64>,
+    /// The lowest motor bound of the run (N), its wire and time.
+    pub lowest_bound_n: f64,
+    pub lowest_bound_wire: usize,
+    pub lowest_bound_time_s: f64,
+    /// Samples where some motor cannot hold even tension_min (bound below it: infeasible), and
+    /// the first such sample and wire.
+    pub below_min_samples: usize,
+    pub first_below_min_s: Option<f64>,
+    pub first_below_min_wire: Option<usize>,
+}
+
+impl MotorOut {
+    /// The motor summary of `samples` within `limits` (τ_min, τ_max); `None` without motor bounds.
+    fn new(samples: &[Sample], limits: (f64, f64)) -> Option<Self> {
+        let (min, max) = limits;
+        let mut out = Self {
+            limited_samples: 0,
+            binding_samples: 0,
+            least_headroom_n: None,
+            least_headroom_wire: None,
+            least_headroom_time_s: None,
+            least_headroom_torque_nm: None,
+            lowest_bound_n: f64::INFINITY,
+            lowest_bound_wire: 0,
+            lowest_bound_time_s: 0.0,
+            below_min_samples: 0,
+            first_below_min_s: None,
+            first_below_min_wire: None,
+        };
+        for x in samples {
+            let bound = x.motor_bound.as_ref()?;
+            out.limited_samples += usize::from(bound.iter().any(|&b| b < max));
+            let (h, i, by) = x.headroom;
+            out.binding_samples += usize::from(by == BindingBound::MotorTorque && h <= 1e-9 * bound[i].abs().max(1.0));
+            if let Some(i) = bound.iter().position(|&b| b < min) {
+                out.below_min_samples += 1;
+                if out.first_below_min_s.is_none() {
+                    (out.first_below_min_s, out.first_below_min_wire) = (Some(x.time), Some(i + 1));
+                }
+            }
+            for (i, &b) in bound.iter().enumerate() {
+                if b < out.lowest_bound_n {
+                    (out.lowest_bound_n, out.lowest_bound_wire, out.lowest_bound_time_s) = (b, i + 1, x.time);
+                }
+                let headroom = b - x.tensions[i];
+                if b < max && out.least_headroom_n.is_none_or(|h| headroom < h) {
+                    out.least_headroom_n = Some(headroom);
+                    out.least_headroom_wire = Some(i + 1);
+                    out.least_headroom_time_s = Some(x.time);
+                    out.least_headroom_torque_nm = Some(x.torques[i]);
+                }
+            }
+        }
+        Some(out)
+    }
 }
 
 /// Index and value of the largest `key` over all samples and wires (first one on ties).
@@ -369,9 +483,17 @@ impl Summary {
         let (torque, torque_wire, torque_k) = arg_max(s, |x| &x.torques, true);
         let infeasible: Vec<&Sample> = s.iter().filter(|x| !x.feasible).collect();
         let (mut min_margin, mut margin_wire, mut margin_time) = (f64::INFINITY, 0, 0.0);
+        let mut margin_bound = BindingBound::TensionMin;
+        let (mut headroom, mut headroom_time) = ((f64::INFINITY, 0, BindingBound::TensionMax), 0.0);
+        for x in s {
+            if x.headroom.0 < headroom.0 {
+                (headroom, headroom_time) = (x.headroom, x.time);
+            }
+        }
         for x in s {
             if x.margin < min_margin {
-                (min_margin, margin_wire, margin_time) = (x.margin, x.binding_wire, x.time);
+                (min_margin, margin_wire, margin_time, margin_bound) =
+                    (x.margin, x.binding_wire, x.time, x.binding_bound);
             }
         }
         let mut low = &s[0];
@@ -447,6 +569,13 @@ impl Summary {
             min_margin_n: min_margin,
             min_margin_wire: margin_wire + 1,
             min_margin_time_s: margin_time,
+            min_margin_bound: margin_bound.name().to_string(),
+            min_headroom_n: headroom.0,
+            min_headroom_wire: headroom.1 + 1,
+            min_headroom_time_s: headroom_time,
+            min_headroom_bound: headroom.2.name().to_string(),
+            motor_torque_max_nm: run.motor_torque_max,
+            motor: MotorOut::new(s, run.tension_limits),
             safety_factor: run.safety_factor,
             required_breaking_strength_n: required,
             recommended_wire: rope,
