@@ -64,8 +64,23 @@ pub fn illegal<M: Model>(inst: &mut Instance<M>, function: &str, state: &str) ->
 
 /// The status of a call of `function` that ran inside `catch_unwind`: a failure is logged and
 /// moves the instance to Error or Fatal, a panic poisons it (Fatal). Shared with fmi3-export.
-#[inline]
+/// The success is inlined into every export; the rest is out of line (it ran out of line as a
+/// whole, +24 Ir per export call on the step path).
+#[inline(always)]
 pub fn settle<M: Model>(inst: &mut Instance<M>, function: &str, result: std::thread::Result<Outcome>) -> fmi2Status {
+    match result {
+        Ok(Ok(status)) => status,
+        failed => settle_failure(inst, function, failed),
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn settle_failure<M: Model>(
+    inst: &mut Instance<M>,
+    function: &str,
+    result: std::thread::Result<Outcome>,
+) -> fmi2Status {
     match result {
         Ok(Ok(status)) => status,
         Ok(Err(Failure { status, message })) => {

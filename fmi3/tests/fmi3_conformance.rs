@@ -476,7 +476,7 @@ fn fmi3_run_equals_the_fmi2_run_bit_for_bit() {
             }
         }
     }
-    assert_eq!(arrays, 8, "the wire outputs are 7 arrays of 4, the modes one of 3 ({scalars} scalars)");
+    assert_eq!(arrays, 10, "the wire outputs are 9 arrays of 4, the modes one of 3 ({scalars} scalars)");
     assert_eq!(f.terminate(), fmi3OK);
     assert!(f.log.problems().is_empty());
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="CableCut" instantiationToken="{9032a2ff-fb3b-4759-b2e5-9f03e52671ec}" description="Planar 4-wire parallel manipulator machining an oblique cut (Agahi &amp; Notash): platform trajectory, Merchant cutting forces, least-norm wire tensions within bounds, motor torques, wire rope recommendation" author="cablecut" version="0.1.0" generationTool="cablecut fmu packager 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="CableCut" instantiationToken="{c3bd69f6-b95a-32e0-fbfd-ac6fd59c7866}" description="Planar 4-wire parallel manipulator machining an oblique cut (Agahi &amp; Notash): platform trajectory, Merchant cutting forces, least-norm wire tensions within bounds, motor torques, wire rope recommendation" author="cablecut" version="0.1.0" generationTool="cablecut fmu packager 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="CableCut" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -216,6 +216,14 @@
     <Float64 name="tool.deflection.y" valueReference="107" description="y deflection of the tool tip under the cutting load" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
     <Float64 name="cut.depthError" valueReference="108" description="tool deflection along the surface&apos;s outward normal: positive when the tool is pushed out of the material (the cut is shallower than planned)" causality="output" variability="continuous" initial="calculated" unit="m" displayUnit="mm"/>
     <Int32 name="tensions.objective" valueReference="109" description="which tensions among those within [tension.min, tension.max] that balance the wrench: 0 least 2-norm (the paper&apos;s); 1 max-margin, the largest min_i min(tau_i - tension.min, tension.max - tau_i); 2 min-max, the smallest largest tension; ties to least |tau|. Where infeasible, tensions.infeasible decides" causality="parameter" variability="tunable" min="0" max="2" start="0"/>
+    <Float64 name="motor.torqueMax" valueReference="110" description="T_max: largest torque of each motor; the upper tension bound of wire i becomes min(tension.max, (T_max - c_m dbeta_i/dt - I_p d2beta_i/dt2)/r_p) (eq. 3), what the motor can give after its own inertia and damping. 0: no motor bound (tension.max alone)" causality="parameter" variability="tunable" unit="N.m" min="0" start="0"/>
+    <Float64 name="wire.tensionMax" valueReference="111" description="upper tension bound of wire i at this sample: tension.max, or the motor&apos;s (T_max - c_m dbeta_i/dt - I_p d2beta_i/dt2)/r_p where that is lower" causality="output" variability="continuous" initial="calculated" unit="N">
+      <Dimension start="4"/>
+    </Float64>
+    <Boolean name="wire.motorLimited" valueReference="112" description="the upper bound of wire i is the motor&apos;s torque limit (below tension.max), not the rope&apos;s" causality="output" variability="discrete" initial="calculated">
+      <Dimension start="4"/>
+    </Boolean>
+    <Int32 name="tensions.bindingBound" valueReference="113" description="the bound tensions.margin is measured to, of tensions.bindingWire: 1 tension.min, 2 tension.max, 3 the motor&apos;s torque limit (motor.torqueMax)" causality="output" variability="discrete" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="51" dependencies="38 39 40 41 42 43 44 45 46 47 48 49 50 89"/>
@@ -271,6 +279,9 @@
     <Output valueReference="106" dependencies="38 39 40 41 42 43 44 45 46 47 48 49 50 89"/>
     <Output valueReference="107" dependencies="38 39 40 41 42 43 44 45 46 47 48 49 50 89"/>
     <Output valueReference="108" dependencies="38 39 40 41 42 43 44 45 46 47 48 49 50 89"/>
+    <Output valueReference="111" dependencies="38 39 40 41 42 43 44 45 46 47 89"/>
+    <Output valueReference="112" dependencies="38 39 40 41 42 43 44 45 46 47 89"/>
+    <Output valueReference="113" dependencies="38 39 40 41 42 43 44 45 46 47 48 49 50 89"/>
     <InitialUnknown valueReference="51"/>
     <InitialUnknown valueReference="52"/>
     <InitialUnknown valueReference="53"/>
@@ -324,5 +335,8 @@
     <InitialUnknown valueReference="106"/>
     <InitialUnknown valueReference="107"/>
     <InitialUnknown valueReference="108"/>
+    <InitialUnknown valueReference="111"/>
+    <InitialUnknown valueReference="112"/>
+    <InitialUnknown valueReference="113"/>
   </ModelStructure>
 </fmiModelDescription>
