@@ -8,7 +8,11 @@
 //! - [`Log`]: the sink of the logger callback, passed as instanceEnvironment: every message,
 //!   and the breaches of the logger contract (NULL category or message);
 //! - [`Instance`]: an instance with its `Api` and `Log`, array Get/Set, FMU state helpers,
-//!   fmi3DoStep with its out-arguments; freed on drop.
+//!   fmi3DoStep with its out-arguments; freed on drop;
+//! - [`conformance`]: the FMI 3.0 conformance suite, generic over the model
+//!   ([`conformance_tests!`]).
+
+pub mod conformance;
 
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::sync::Mutex;
