@@ -150,17 +150,31 @@ impl Fmu3 {
     }
 }
 
-/// Every FMI 3.0 FMU the packager builds (the partner models have no FMI 3.0 build yet). Their
-/// export crates are never linked into the packager: the token compiled into each is the
+/// Every FMI 3.0 FMU the packager builds: each model of [`fmus`] through its `…-fmi3` crate
+/// (`fmi3/`, `models/<name>/fmi3/`). Their export crates are never linked into the packager: the token compiled into each is the
 /// committed XML's, which the packager checks is current, and the self-check instantiates with
 /// the generated token.
 pub fn fmi3s() -> Vec<Fmu3> {
-    vec![Fmu3::of::<CableCut>(
-        "cablecut-fmi3",
-        "cablecut_fmi3",
-        "modelDescription/fmi3/modelDescription.xml",
-        run::cablecut_fmi3_check,
-    )]
+    vec![
+        Fmu3::of::<CableCut>(
+            "cablecut-fmi3",
+            "cablecut_fmi3",
+            "modelDescription/fmi3/modelDescription.xml",
+            run::cablecut_fmi3_check,
+        ),
+        Fmu3::of::<WinchDrive>(
+            "winch-drive-fmi3",
+            "winch_drive_fmi3",
+            "models/winch-drive/modelDescription/fmi3/modelDescription.xml",
+            run::winch_drive_fmi3_check,
+        ),
+        Fmu3::of::<PlatformVibration>(
+            "platform-vibration-fmi3",
+            "platform_vibration_fmi3",
+            "models/platform-vibration/modelDescription/fmi3/modelDescription.xml",
+            run::platform_vibration_fmi3_check,
+        ),
+    ]
 }
 
 /// CableCut's FMI 3.0 modelDescription.xml as generated from its table.

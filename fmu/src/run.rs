@@ -6,7 +6,10 @@ use std::path::Path;
 
 use cablecut::fmi2::types::fmi2Status;
 use cablecut::fmi2::variables::table;
+use fmi2_export::Model;
 use fmi2_host::{Api, Instance, Library, Log};
+use platform_vibration::PlatformVibration;
+use winch_drive::WinchDrive;
 
 /// The packager's self-check of CableCut: the paper run, and what it found against the paper.
 pub fn cablecut_check(so: &Path, guid: &str) -> Result<String, String> {
@@ -279,24 +282,14 @@ pub fn winch_drive_check(so: &Path, guid: &str) -> Result<String, String> {
 /// The packager's self-check of CableCut's FMI 3.0 library: the paper run through its fmi3
 /// functions, the four tensions read as one array per step, against the paper's figures.
 pub fn cablecut_fmi3_check(so: &Path, token: &str) -> Result<String, String> {
-    use fmi3_export::types::fmi3Status;
-    let lib = fmi3_host::Library::open(so)?;
-    // SAFETY: an FMU's library; its fmi3 symbols have the signatures of FMI 3.0.
-    let api = unsafe { fmi3_host::Api::load(&lib)? };
-    for name in fmi3_host::FUNCTIONS {
-        // SAFETY: only looked up, never called.
-        unsafe { lib.symbol::<unsafe extern "C" fn()>(name) }?;
-    }
+    let (_lib, api) = fmi3_library(so)?;
     let view = fmi3_export::View::new(cablecut::fmi2::variables::table().as_slice());
     let vr = |name: &str| view.find(name).map(|v| v.vr).ok_or(format!("no FMI 3.0 variable {name}"));
-    let check = |what: &str, s: fmi3Status| {
-        if s == fmi3Status::fmi3OK { Ok(()) } else { Err(format!("{what} returned status {}", s as i32)) }
-    };
     let fmu = fmi3_host::Instance::instantiate(&api, "paper", token, false)
         .ok_or("fmi3InstantiateCoSimulation returned NULL")?;
     let (h, steps) = (0.01, 1000);
-    check("fmi3EnterInitializationMode", fmu.enter_init(0.0, Some(10.0)))?;
-    check("fmi3ExitInitializationMode", fmu.exit_init())?;
+    check3("fmi3EnterInitializationMode", fmu.enter_init(0.0, Some(10.0)))?;
+    check3("fmi3ExitInitializationMode", fmu.exit_init())?;
     let (tension, flags) = (vr("wire.tension")?, [vr("cut.active")?, vr("tensions.feasible")?]);
     let (mut peak, mut peak_at, mut cut, mut feasible) = ((0.0, 0), 0.0, None::<(f64, f64)>, true);
     for k in 0..=steps {
@@ -304,31 +297,31 @@ pub fn cablecut_fmi3_check(so: &Path, token: &str) -> Result<String, String> {
         if k > 0 {
             let tc = (k - 1) as f64 * h;
             let (s, out) = fmu.do_step(tc, h);
-            check("fmi3DoStep", s)?;
+            check3("fmi3DoStep", s)?;
             let stopped = out.terminate_simulation || out.early_return || out.event_handling_needed;
             if stopped || out.last_successful_time != tc + h {
                 return Err(format!("fmi3DoStep to t = {t} s gave {out:?}"));
             }
         }
         let mut tau = [0.0; 4];
-        check("fmi3GetFloat64(wire.tension)", fmu.get_f64(&[tension], &mut tau))?;
+        check3("fmi3GetFloat64(wire.tension)", fmu.get_f64(&[tension], &mut tau))?;
         for (w, &x) in tau.iter().enumerate() {
             if x > peak.0 {
                 (peak, peak_at) = ((x, w + 1), t);
             }
         }
         let mut b = [0u8; 2];
-        check("fmi3GetBoolean", fmu.get_bool(&flags, &mut b))?;
+        check3("fmi3GetBoolean", fmu.get_bool(&flags, &mut b))?;
         if b[0] == 1 {
             cut = Some((cut.map_or(t, |c| c.0), t));
         }
         feasible &= b[1] == 1;
     }
     let mut running = [0.0];
-    check("fmi3GetFloat64(tensions.peak)", fmu.get_f64(&[vr("tensions.peak")?], &mut running))?;
+    check3("fmi3GetFloat64(tensions.peak)", fmu.get_f64(&[vr("tensions.peak")?], &mut running))?;
     let (s, recommended) = fmu.get_string(vr("wire.recommended")?);
-    check("fmi3GetString", s)?;
-    check("fmi3Terminate", fmu.terminate())?;
+    check3("fmi3GetString", s)?;
+    check3("fmi3Terminate", fmu.terminate())?;
     if running[0] != peak.0 || !feasible || !(1.8e4..=2.3e4).contains(&peak.0) {
         return Err(format!(
             "peak tension {} N (running maximum {} N), feasible throughout: {feasible}",
@@ -349,4 +342,127 @@ pub fn cablecut_fmi3_check(so: &Path, token: &str) -> Result<String, String> {
         recommended.unwrap_or_default()
     );
     Ok(out)
+}
+
+/// An FMI 3.0 library opened with dlopen, its [`fmi3_host::Api`], and all 75 functions of the
+/// standard checked to be exported.
+fn fmi3_library(so: &Path) -> Result<(fmi3_host::Library, fmi3_host::Api), String> {
+    let lib = fmi3_host::Library::open(so)?;
+    // SAFETY: an FMU's library; its fmi3 symbols have the signatures of FMI 3.0.
+    let api = unsafe { fmi3_host::Api::load(&lib)? };
+    for name in fmi3_host::FUNCTIONS {
+        // SAFETY: only looked up, never called.
+        unsafe { lib.symbol::<unsafe extern "C" fn()>(name) }?;
+    }
+    Ok((lib, api))
+}
+
+fn check3(what: &str, s: fmi3_export::types::fmi3Status) -> Result<(), String> {
+    if s == fmi3_export::types::fmi3Status::fmi3OK {
+        Ok(())
+    } else {
+        Err(format!("{what} returned status {}", s as i32))
+    }
+}
+
+/// Runs model `M`'s FMI 3.0 library at `so` from 0 s in `steps` steps of `h`, with the
+/// Float64 arrays or scalars `inputs` (by name) set before initialization; the values of the
+/// Float64 variables `read` (by name) at the end.
+fn fmi3_run<M: fmi2_export::Model>(
+    so: &Path,
+    token: &str,
+    (steps, h): (usize, f64),
+    inputs: &[(&str, &[f64])],
+    read: &[&str],
+) -> Result<Vec<Vec<f64>>, String> {
+    let (_lib, api) = fmi3_library(so)?;
+    let view = fmi3_export::View::new(M::variables());
+    let var = |name: &str| view.find(name).ok_or(format!("no FMI 3.0 variable {name}"));
+    let fmu = fmi3_host::Instance::instantiate(&api, "check", token, false)
+        .ok_or("fmi3InstantiateCoSimulation returned NULL")?;
+    check3("fmi3EnterInitializationMode", fmu.enter_init(0.0, Some(steps as f64 * h)))?;
+    for (name, values) in inputs {
+        check3(&format!("fmi3SetFloat64({name})"), fmu.set_f64(&[var(name)?.vr], values))?;
+    }
+    check3("fmi3ExitInitializationMode", fmu.exit_init())?;
+    for k in 0..steps {
+        let (s, out) = fmu.do_step(k as f64 * h, h);
+        check3("fmi3DoStep", s)?;
+        if out.terminate_simulation || out.early_return || out.last_successful_time != k as f64 * h + h {
+            return Err(format!("fmi3DoStep at t = {} s gave {out:?}", k as f64 * h));
+        }
+    }
+    let values = read
+        .iter()
+        .map(|name| {
+            let v = var(name)?;
+            let mut x = vec![0.0; v.len()];
+            check3(&format!("fmi3GetFloat64({name})"), fmu.get_f64(&[v.vr], &mut x))?;
+            Ok(x)
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    check3("fmi3Terminate", fmu.terminate())?;
+    Ok(values)
+}
+
+/// The packager's self-check of WinchDrive's FMI 3.0 library: the four drives' torque demands
+/// as one array, from settled drives at rest, 50 ms at the default 1 ms step; each delivered
+/// torque (one array) must settle on its demand.
+pub fn winch_drive_fmi3_check(so: &Path, token: &str) -> Result<String, String> {
+    let demand = [800.0, 1078.6, -500.0, 250.0];
+    let speed = [0.0, 4.1, -2.0, 1.0];
+    let out = fmi3_run::<WinchDrive>(
+        so,
+        token,
+        (50, 1e-3),
+        &[("drive.torqueDemand", &demand), ("drive.speed", &speed)],
+        &["drive.torque", "drive.current"],
+    )?;
+    let (torque, current) = (&out[0], &out[1]);
+    if torque.iter().zip(&demand).any(|(t, d)| (t - d).abs() > 1e-3 * d.abs()) {
+        return Err(format!("drive.torque {torque:?} for the demands {demand:?}"));
+    }
+    Ok(format!(
+        "torque demands through the FMU's fmi3 functions (all {} exported), one array of 4, 50 ms in 1 ms steps:\n  \
+         drive.torque {torque:.3?} N.m for {demand:?}; drive.current {current:.3?} A",
+        fmi3_host::FUNCTIONS.len()
+    ))
+}
+
+/// The packager's self-check of PlatformVibration's FMI 3.0 library: under a constant
+/// excitation with the start stiffness (the paper's K at t = 0) the deviation settles to the
+/// same K⁻¹w its FMI 2.0 check finds, here against that K solved by LU.
+pub fn platform_vibration_fmi3_check(so: &Path, token: &str) -> Result<String, String> {
+    let table = platform_vibration::variables::table();
+    let start = PlatformVibration::new();
+    let names =
+        ["stiffness.xx", "stiffness.xy", "stiffness.xphi", "stiffness.yy", "stiffness.yphi", "stiffness.phiphi"];
+    let mut k = [0.0; 6];
+    for (x, n) in k.iter_mut().zip(names) {
+        let row = table.iter().find(|v| v.name == n).ok_or(format!("no variable {n}"))?;
+        *x = start.get_real(row).ok_or(format!("no start value of {n}"))?;
+    }
+    let kk = nalgebra::Matrix3::new(k[0], k[1], k[2], k[1], k[3], k[4], k[2], k[4], k[5]);
+    let w = nalgebra::Vector3::new(100.0, -200.0, 5.0);
+    let exact = kk.lu().solve(&w).ok_or("the start K is singular")?;
+    let out = fmi3_run::<PlatformVibration>(
+        so,
+        token,
+        (4000, 1e-3),
+        &[("excitation.Fx", &[w.x]), ("excitation.Fy", &[w.y]), ("excitation.Mz", &[w.z])],
+        &["deviation.x", "deviation.y", "deviation.phi"],
+    )?;
+    let q = nalgebra::Vector3::new(out[0][0], out[1][0], out[2][0]);
+    let error = (q - exact).norm() / exact.norm();
+    if error.is_nan() || error >= 1e-9 {
+        return Err(format!("deviation {q:?} after 4 s, K^-1 w = {exact:?} (relative error {error:.2e})"));
+    }
+    Ok(format!(
+        "constant excitation through the FMU's fmi3 functions (all {} exported), 4 s in 1 ms steps:\n  \
+         deviation ({:.4e} m, {:.4e} m, {:.4e} rad), K^-1 w by LU within {error:.1e} relative",
+        fmi3_host::FUNCTIONS.len(),
+        q.x,
+        q.y,
+        q.z
+    ))
 }

@@ -393,3 +393,47 @@ fn fmi3_model_description_is_current_with_arrays() {
         assert!(a["dependencies"].split_whitespace().all(|d| inputs.contains(d)), "{a:?}");
     }
 }
+
+/// Every FMI 3.0 FMU's committed XML (the partners' too) is what its table generates, with its
+/// content token; WinchDrive's per-drive variables are arrays of 4 (two inputs, nine
+/// outputs), PlatformVibration, without per-channel rows, has none.
+#[test]
+fn every_fmi3_model_description_is_current() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../");
+    let fmi3s = fmu::fmi3s();
+    let ids: Vec<&str> = fmi3s.iter().map(|f| f.identifier).collect();
+    assert_eq!(ids, ["CableCut", "WinchDrive", "PlatformVibration"]);
+    for f in &fmi3s {
+        let committed = std::fs::read_to_string(format!("{root}{}", f.committed_xml))
+            .unwrap_or_else(|e| panic!("{} is committed: {e}", f.committed_xml));
+        assert!(
+            committed == (f.model_description)(),
+            "{} is stale: run `cargo run -p fmu -- --bless`",
+            f.committed_xml
+        );
+        assert!(committed.contains(&format!("instantiationToken=\"{}\"", (f.content_token)())));
+        assert!(committed.contains(&format!("modelIdentifier=\"{}\"", f.identifier)));
+        let els = walk(&committed);
+        let dims: Vec<&str> =
+            els.iter().filter(|(p, _)| p.ends_with("/Dimension")).map(|(_, a)| a["start"].as_str()).collect();
+        let names: BTreeSet<&str> = els
+            .iter()
+            .filter(|(p, _)| p.split('/').count() == 3 && p.starts_with("fmiModelDescription/ModelVariables/"))
+            .map(|(_, a)| a["name"].as_str())
+            .collect();
+        match f.identifier {
+            "WinchDrive" => {
+                assert_eq!(dims, ["4"; 11]);
+                for n in ["drive.torqueDemand", "drive.speed", "drive.torque", "drive.saturated", "gear.ratio"] {
+                    assert!(names.contains(n), "{n}");
+                }
+                assert!(names.iter().all(|n| !n.contains('[')), "{names:?}");
+            }
+            "PlatformVibration" => {
+                assert!(dims.is_empty());
+                assert!(names.contains("excitation.Fx") && names.contains("deviation.normal"));
+            }
+            _ => {}
+        }
+    }
+}
