@@ -8,7 +8,11 @@
 //! - [`Log`]: the sink of the logger callback, passed as instanceEnvironment: every message,
 //!   and the breaches of the logger contract (NULL category or message);
 //! - [`Instance`]: an instance with its `Api` and `Log`, array Get/Set, FMU state helpers,
-//!   fmi3DoStep with its out-arguments; freed on drop.
+//!   fmi3DoStep with its out-arguments; freed on drop;
+//! - [`calls`]: a host that makes arbitrary fmi3 call sequences and checks the FMI invariants
+//!   after every call (the fuzz target `call_sequence_fmi3`).
+
+pub mod calls;
 
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::sync::Mutex;
@@ -140,6 +144,7 @@ api! {
     fmi3ExitInitializationMode: unsafe extern "C" fn(fmi3Instance) -> fmi3Status,
     fmi3EnterEventMode: unsafe extern "C" fn(fmi3Instance) -> fmi3Status,
     fmi3EnterConfigurationMode: unsafe extern "C" fn(fmi3Instance) -> fmi3Status,
+    fmi3EnterStepMode: unsafe extern "C" fn(fmi3Instance) -> fmi3Status,
     fmi3Terminate: unsafe extern "C" fn(fmi3Instance) -> fmi3Status,
     fmi3Reset: unsafe extern "C" fn(fmi3Instance) -> fmi3Status,
     fmi3GetFloat64: unsafe extern "C" fn(fmi3Instance, Vr, usize, *mut fmi3Float64, usize) -> fmi3Status,
@@ -161,6 +166,11 @@ api! {
         fmi3Instance, fmi3Float64, fmi3Float64, fmi3Boolean, *mut fmi3Boolean, *mut fmi3Boolean,
         *mut fmi3Boolean, *mut fmi3Float64,
     ) -> fmi3Status,
+    fmi3GetDirectionalDerivative: unsafe extern "C" fn(
+        fmi3Instance, Vr, usize, Vr, usize, *const fmi3Float64, usize, *mut fmi3Float64, usize,
+    ) -> fmi3Status,
+    fmi3GetOutputDerivatives:
+        unsafe extern "C" fn(fmi3Instance, Vr, usize, *const fmi3Int32, *mut fmi3Float64, usize) -> fmi3Status,
 }
 
 /// An [`Api`] of the Rust functions `fmi3GetVersion`, … of a module (such as the one
@@ -175,10 +185,11 @@ macro_rules! in_process {
         $crate::in_process!(@names $($module)::+;
             fmi3GetVersion fmi3SetDebugLogging fmi3InstantiateCoSimulation fmi3InstantiateModelExchange
             fmi3FreeInstance fmi3EnterInitializationMode fmi3ExitInitializationMode fmi3EnterEventMode
-            fmi3EnterConfigurationMode fmi3Terminate fmi3Reset fmi3GetFloat64 fmi3GetFloat32 fmi3GetInt32
+            fmi3EnterConfigurationMode fmi3EnterStepMode fmi3Terminate fmi3Reset fmi3GetFloat64 fmi3GetFloat32 fmi3GetInt32
             fmi3GetBoolean fmi3GetString fmi3SetFloat64 fmi3SetInt32 fmi3SetBoolean fmi3SetString
             fmi3GetFMUState fmi3SetFMUState fmi3FreeFMUState fmi3SerializedFMUStateSize
-            fmi3SerializeFMUState fmi3DeserializeFMUState fmi3DoStep
+            fmi3SerializeFMUState fmi3DeserializeFMUState fmi3DoStep fmi3GetDirectionalDerivative
+            fmi3GetOutputDerivatives
         )
     };
     (@names $($module:ident)::+; $($name:ident)*) => {{
@@ -240,6 +251,14 @@ impl Log {
     /// The texts of the messages of `status`.
     pub fn logged(&self, status: fmi3Status) -> Vec<String> {
         lock(&self.messages).iter().filter(|m| m.0 == status as c_int).map(|m| m.2.clone()).collect()
+    }
+    /// The number of messages recorded.
+    pub fn count(&self) -> usize {
+        lock(&self.messages).len()
+    }
+    /// The last message recorded.
+    pub fn last(&self) -> Option<Message> {
+        lock(&self.messages).last().cloned()
     }
     pub fn clear(&self) {
         lock(&self.messages).clear();
