@@ -3,7 +3,9 @@
 # exported fmi2 functions as a host does, including the ones that pass NULL, freed and
 # foreign pointers (rejected by the instance registry before any dereference: the conformance
 # suite of fmi2_host, run for CableCut by tests/fmi2_conformance.rs and for the partner FMUs
-# by models/*/fmi2/tests/*_conformance.rs), the random
+# by models/*/fmi2/tests/*_conformance.rs), the FMI 3.0 exports in process (the misuse suite
+# of the FMI 3.0 state machine, state round trips and the paper run against the FMI 2.0
+# exports: fmi3/tests/fmi3_conformance.rs), the random
 # call sequences of the fuzz harness (tests/proptest_ffi.rs) and the instance cycles of
 # tests/memory_cycles.rs. It fails on any invalid read or write, use of uninitialized
 # memory, invalid free, or definite/indirect leak.
@@ -32,7 +34,7 @@ fi
 
 REQUESTED=("$@")
 if [ ${#REQUESTED[@]} -eq 0 ]; then
-    REQUESTED=(fmi2_conformance conformance_toy platform_vibration_conformance winch_drive_conformance fmi2_misuse fmi2_state fmi2_behaviour fmi2_abi memory_cycles proptest_ffi fmpy)
+    REQUESTED=(fmi2_conformance conformance_toy platform_vibration_conformance winch_drive_conformance fmi2_misuse fmi2_state fmi2_behaviour fmi2_abi memory_cycles proptest_ffi fmi3_conformance fmpy)
 fi
 TESTS=()
 FMPY=0
