@@ -365,11 +365,13 @@ fn fmi3_model_description_is_current_with_arrays() {
         "spool.radius",
         "anchor.x",
         "attachment.angle",
+        "wire.tensionMax",
+        "wire.motorLimited",
     ] {
         assert!(names.contains(array), "{array} is an array variable");
     }
     assert!(names.iter().all(|n| !n.contains('[')), "no element rows are left: {names:?}");
-    assert_eq!(dims.iter().filter(|d| d["start"] == "4").count(), 15, "15 per-wire arrays");
+    assert_eq!(dims.iter().filter(|d| d["start"] == "4").count(), 17, "17 per-wire arrays");
     assert_eq!(dims.iter().filter(|d| d["start"] == "3").count(), 1, "mode.frequency");
     // Every FMI 2.0 scalar outside the families keeps its name.
     for (name, _) in (fmu::fmus()[0].variables)().into_iter().filter(|(n, _)| !n.contains('[')) {
