@@ -243,6 +243,8 @@ pub struct TensionSolution<const N: usize> {
 pub struct Decomposition<const N: usize> {
     /// Householder vectors v_k (zero above row k), Q = H_0 H_1 H_2, H_k = I − 2 v vᵀ / vᵀv.
     v: [PerWire<N>; 3],
+    /// vᵀv of each v_k, for Q's products.
+    vv: [f64; 3],
     /// Upper triangle of R (J = Q [R; 0]).
     r: [[f64; 3]; 3],
 }
@@ -251,6 +253,7 @@ impl<const N: usize> Decomposition<N> {
     pub fn new(j: &Jacobian<N>) -> Result<Self, SolveError> {
         let mut a = *j;
         let mut v = [PerWire::<N>::zeros(); 3];
+        let mut vvs = [0.0; 3];
         let mut r = [[0.0; 3]; 3];
         for k in 0..3 {
             let mut norm2 = 0.0;
@@ -278,6 +281,7 @@ impl<const N: usize> Decomposition<N> {
                 }
             }
             v[k] = vk;
+            vvs[k] = vv;
             for c in k..3 {
                 r[k][c] = a[(k, c)];
             }
@@ -287,14 +291,13 @@ impl<const N: usize> Decomposition<N> {
         if !(volume > SINGULAR_RATIO * cols) {
             return Err(SolveError::Singular { condition: if volume > 0.0 { cols / volume } else { f64::INFINITY } });
         }
-        Ok(Self { v, r })
+        Ok(Self { v, vv: vvs, r })
     }
 
     /// Q y (applies H_0 H_1 H_2 to y).
     fn q_mul(&self, mut y: PerWire<N>) -> PerWire<N> {
         for k in (0..3).rev() {
-            let vk = &self.v[k];
-            let vv = vk.norm_squared();
+            let (vk, vv) = (&self.v[k], self.vv[k]);
             if vv > 0.0 {
                 let f = 2.0 * vk.dot(&y) / vv;
                 y -= vk * f;
@@ -474,12 +477,9 @@ fn optimize<const N: usize, L: Bounds<N>>(
             return Ok(ln);
         };
         let (vertex, target) = face;
-        let mut ldp = Ldp::<N, MAX_CONS>::new(r);
+        let mut ldp = Ldp::<N, N>::new(r);
         for k in 0..N {
-            let row: [f64; MAX_WIRES] = std::array::from_fn(|c| if c < r { basis[c][k] } else { 0.0 });
-            ldp.push(&row[..r], target.lower() - tau_p[k]);
-            let neg: [f64; MAX_WIRES] = std::array::from_fn(|c| -row[c]);
-            ldp.push(&neg[..r], tau_p[k] - target.upper(k));
+            ldp.push_pair(|c| basis[c][k], target.lower() - tau_p[k], tau_p[k] - target.upper(k));
         }
         match ldp.solve() {
             Ok(Some(x)) => lambda[..r].copy_from_slice(&x[..r]),
@@ -707,12 +707,9 @@ fn finish<const N: usize, const BALANCE: bool, L: Bounds<N>>(
             lambda[0] = 0f64.max(lo).min(hi);
         }
     } else {
-        let mut ldp = Ldp::<N, MAX_CONS>::new(r);
+        let mut ldp = Ldp::<N, N>::new(r);
         for k in 0..N {
-            let row: [f64; MAX_WIRES] = std::array::from_fn(|c| if c < r { basis[c][k] } else { 0.0 });
-            ldp.push(&row[..r], limits.lower() - tau_p[k]);
-            let neg: [f64; MAX_WIRES] = std::array::from_fn(|c| -row[c]);
-            ldp.push(&neg[..r], tau_p[k] - limits.upper(k));
+            ldp.push_pair(|c| basis[c][k], limits.lower() - tau_p[k], tau_p[k] - limits.upper(k));
         }
         match ldp.solve()? {
             Some(x) => {
@@ -804,11 +801,11 @@ fn closest<const N: usize, L: Bounds<N>>(
             row[c] = b[k] / sq;
         }
         row[r + k] = 1.0;
-        ldp.push(&row[..r + N], (limits.lower() - tau_p[k]) / scale);
+        ldp.push(|i| row[i], (limits.lower() - tau_p[k]) / scale);
         for v in row.iter_mut().take(r) {
             *v = -*v;
         }
-        ldp.push(&row[..r + N], (tau_p[k] - limits.upper(k)) / scale);
+        ldp.push(|i| row[i], (tau_p[k] - limits.upper(k)) / scale);
     }
     let y = ldp.solve()?.ok_or(SolveError::IterationLimit)?;
     for c in 0..r {
@@ -1280,17 +1277,23 @@ fn bvls<const N: usize, L: Bounds<N>>(a: &[V3; N], b: &V3, lim: &L) -> Option<Pe
 pub const CLOSEST_NORM_WEIGHT: f64 = 1e-8;
 
 /// Least-distance problem min ½‖x‖² subject to a_jᵀ x ≥ b_j, on a fixed-size workspace of
-/// at most `D` unknowns and `M` constraints. The workspace is sized by the caller (`D` = n for
-/// λ, which has r = n − 3 entries): it is set to zero on every solve, and the hot solve for
-/// six wires spent more than half its time clearing a workspace sized for the largest problem.
+/// at most `D` unknowns and `M` rows. A row holds one constraint a·x ≥ b or a pair,
+/// a·x ≥ b and −a·x ≥ c (a tension's two bounds), whose second shares the first's normal,
+/// norm and product a·x: constraint 2j is row j's first, 2j + 1 its second. The workspace is
+/// sized by the caller (`D` = n for λ, which has r = n − 3 entries) and cleared on every
+/// solve: the hot solve for six wires spent more than half its time clearing a workspace
+/// sized for the largest problem.
 struct Ldp<const D: usize, const M: usize> {
     dim: usize,
     m: usize,
+    /// Constraints pushed (a pair counts two): sets the iteration limit.
+    count: usize,
     a: [[f64; D]; M],
-    b: [f64; M],
+    /// b and c of each row; c = −∞ (never violated) for a single constraint.
+    b: [[f64; 2]; M],
     /// ‖a_j‖ (at least the smallest positive normal), for the distances of violated rows.
     norm: [f64; M],
-    /// max(1, |b_j|) over the finite b_j, which sets the tolerance: an infinite b (a bound
+    /// max(1, |b|) over the finite b and c, which sets the tolerance: an infinite b (a bound
     /// that is absent) is always met and must not set it.
     scale: f64,
 }
@@ -1298,23 +1301,41 @@ struct Ldp<const D: usize, const M: usize> {
 impl<const D: usize, const M: usize> Ldp<D, M> {
     fn new(dim: usize) -> Self {
         debug_assert!(dim <= D);
-        Self { dim, m: 0, a: [[0.0; D]; M], b: [0.0; M], norm: [0.0; M], scale: 1.0 }
+        Self { dim, m: 0, count: 0, a: [[0.0; D]; M], b: [[0.0; 2]; M], norm: [0.0; M], scale: 1.0 }
     }
 
-    fn push(&mut self, a: &[f64], b: f64) {
+    /// a·x ≥ b with a = (`a(0)`, …, `a(dim − 1)`).
+    fn push(&mut self, a: impl Fn(usize) -> f64, b: f64) {
+        self.push_row(a, [b, f64::NEG_INFINITY]);
+        self.count += 1;
+    }
+
+    /// a·x ≥ b and −a·x ≥ c.
+    fn push_pair(&mut self, a: impl Fn(usize) -> f64, b: f64, c: f64) {
+        self.push_row(a, [b, c]);
+        self.count += 2;
+    }
+
+    fn push_row(&mut self, a: impl Fn(usize) -> f64, b: [f64; 2]) {
         let row = &mut self.a[self.m];
-        row[..a.len()].copy_from_slice(a);
+        for (i, v) in row.iter_mut().enumerate().take(self.dim) {
+            *v = a(i);
+        }
         self.norm[self.m] = (0..self.dim).map(|i| row[i] * row[i]).sum::<f64>().sqrt().max(f64::MIN_POSITIVE);
         self.b[self.m] = b;
-        if b.is_finite() {
-            self.scale = self.scale.max(b.abs());
+        for b in b {
+            if b.is_finite() {
+                self.scale = self.scale.max(b.abs());
+            }
         }
         self.m += 1;
     }
 
+    /// The normal of constraint `c`: a of its row, negated for a pair's second.
     #[inline(always)]
-    fn dot(&self, j: usize, x: &[f64; D], dim: usize) -> f64 {
-        (0..dim).map(|i| self.a[j][i] * x[i]).sum()
+    fn normal(&self, c: usize) -> [f64; D] {
+        let a = self.a[c / 2];
+        if c % 2 == 0 { a } else { a.map(|v| -v) }
     }
 
     /// Goldfarb–Idnani dual active set with H = I, started at the unconstrained minimum
@@ -1334,40 +1355,47 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
     /// [`Ldp::solve`] in dimension `K`, or `self.dim` for `K` = 0.
     fn solve_in<const K: usize>(&self) -> Result<Option<[f64; D]>, SolveError> {
         let dim = if K > 0 { K } else { self.dim };
+        let dot = |a: &[f64; D], x: &[f64; D]| (0..dim).map(|i| a[i] * x[i]).sum::<f64>();
         let tol = 1e-12 * self.scale;
         let mut x = [0.0; D];
-        let mut active = [0usize; D];
-        let mut is_active = [false; M];
+        let mut active = [0usize; D]; // constraint numbers 2j + side
+        let mut is_active = [[false; 2]; M];
         let mut u = [0.0; D]; // multipliers of the active constraints
         let mut q = 0usize;
         let mut basis = Basis::<D>::new();
-        let max_iter = 10 * (self.m + dim) + 50;
+        let max_iter = 10 * (self.count + dim) + 50;
         let mut iter = 0;
         loop {
-            // Most violated constraint, measured in distance (|a_j| normalized).
+            // Most violated constraint, measured in distance (|a_j| normalized); −a·x is
+            // −(a·x) exactly, so a pair's second costs no product of its own.
             let mut p = usize::MAX;
             let mut worst = -tol;
             for j in 0..self.m {
-                if is_active[j] {
-                    continue;
-                }
-                let s = (self.dot(j, &x, dim) - self.b[j]) / self.norm[j];
-                if s < worst {
+                let d = dot(&self.a[j], &x);
+                let [b, c] = self.b[j];
+                let s = (d - b) / self.norm[j];
+                if s < worst && !is_active[j][0] {
                     worst = s;
-                    p = j;
+                    p = 2 * j;
+                }
+                let s = (-d - c) / self.norm[j];
+                if s < worst && !is_active[j][1] {
+                    worst = s;
+                    p = 2 * j + 1;
                 }
             }
             if p == usize::MAX {
                 return Ok(Some(x));
             }
+            let bp = self.b[p / 2][p % 2];
+            let np = self.normal(p);
             let mut up = 0.0;
             loop {
                 iter += 1;
                 if iter > max_iter {
                     return Err(SolveError::IterationLimit);
                 }
-                let np = &self.a[p];
-                let (z, rr) = basis.directions(np, dim);
+                let (z, rr) = basis.directions(&np, dim);
                 let zn = (0..dim).map(|i| z[i] * np[i]).sum::<f64>();
                 let np_norm2 = (0..dim).map(|i| np[i] * np[i]).sum::<f64>();
                 let full_step = zn > 1e-14 * np_norm2;
@@ -1383,7 +1411,7 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
                         }
                     }
                 }
-                let t2 = if full_step { -(self.dot(p, &x, dim) - self.b[p]) / zn } else { f64::INFINITY };
+                let t2 = if full_step { -(dot(&np, &x) - bp) / zn } else { f64::INFINITY };
                 if !full_step && l == usize::MAX {
                     return Ok(None);
                 }
@@ -1399,21 +1427,22 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
                 up += t;
                 if full_step && t2 <= t1 {
                     active[q] = p;
-                    is_active[p] = true;
+                    is_active[p / 2][p % 2] = true;
                     u[q] = up;
                     q += 1;
                     // The new normal is orthogonalized against the basis as it is.
-                    basis.rebuild_from(&self.a, &active[..q], q - 1, dim);
+                    basis.rebuild_from(|c| self.normal(c), &active[..q], q - 1, dim);
                     break;
                 }
                 // Drop constraint l and try p again: the columns before l stay as they are.
-                is_active[active[l]] = false;
+                let dropped = active[l];
+                is_active[dropped / 2][dropped % 2] = false;
                 for i in l..q - 1 {
                     active[i] = active[i + 1];
                     u[i] = u[i + 1];
                 }
                 q -= 1;
-                basis.rebuild_from(&self.a, &active[..q], l, dim);
+                basis.rebuild_from(|c| self.normal(c), &active[..q], l, dim);
             }
         }
     }
@@ -1435,10 +1464,10 @@ impl<const D: usize> Basis<D> {
     /// are those of `active[..from]` already: each column depends only on the ones before
     /// it, so this is the same, bit for bit, as building all of them).
     #[inline(always)]
-    fn rebuild_from<const M: usize>(&mut self, a: &[[f64; D]; M], active: &[usize], from: usize, dim: usize) {
+    fn rebuild_from(&mut self, normal: impl Fn(usize) -> [f64; D], active: &[usize], from: usize, dim: usize) {
         self.q = from;
         for (k, &j) in active.iter().enumerate().skip(from) {
-            let mut v = a[j];
+            let mut v = normal(j);
             for c in 0..k {
                 self.r[c][k] = 0.0;
             }
