@@ -183,7 +183,9 @@ impl Platform {
                         run(&mut c, &format!("cargo zigbuild rustc --target {triple} -p {}", f.package))?;
                         thin.push(dir.join(triple).join("release").join(format!("lib{}.dylib", f.library)));
                     }
-                    let universal = dir.join(format!("{}.dylib", f.identifier));
+                    // Named by the library: a model's FMI 2.0 and FMI 3.0 libraries share
+                    // the identifier, and the second lipo overwrote the first's universal file.
+                    let universal = dir.join(format!("lib{}.universal.dylib", f.library));
                     let mut c = Command::new(llvm.join("llvm-lipo"));
                     c.arg("-create").arg("-output").arg(&universal).args(&thin);
                     run(&mut c, "llvm-lipo -create")?;
