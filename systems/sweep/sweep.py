@@ -10,9 +10,10 @@ number of cores), one thread each, on 127.0.0.1; with --scheduler ADDRESS
 (tcp://host:8786) the workers of a running scheduler.
 
 The FMU's bytes are scattered to the workers once, so they need no shared file system. A
-task is a chunk of points: it extracts the FMU into a temporary directory, instantiates it
-once, runs the points one after another with fmi2Reset between them, and frees it (FMPy's
-parameter-variation pattern; FMPy is not thread-safe, hence processes).
+task is a chunk of points: it extracts the FMU (of the binaries, its own platform's) into a
+temporary directory, instantiates it once, runs the points one after another with fmi2Reset
+between them, and frees it (FMPy's parameter-variation pattern; FMPy is not thread-safe, hence
+processes).
 
 Writes DIR/results.csv (one row per point: `point`, the point's variables, then the columns
 of METRICS, `end_time_s` and `error`), DIR/sweep.svg and DIR/sweep.json (counts, timing). A
@@ -25,6 +26,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import io
 import itertools
 import json
 import logging
@@ -435,14 +437,17 @@ def run_chunk(fmu_bytes: bytes, chunk: list[tuple[int, dict]], stop_time: float,
     """A dask task: the points of `chunk` ((index, values) pairs) on one instance of the
     FMU given by its bytes. Returns {"rows": [(index, row)], "setup_s", "run_s"}; a point
     that fails is a row with "error", and a runner that cannot go on is replaced."""
+    from fmpy import platform
+
     t0 = time.perf_counter()
     rows = []
     with tempfile.TemporaryDirectory(prefix="cablecut-sweep-") as tmp:
-        archive = Path(tmp) / "model.fmu"
-        archive.write_bytes(fmu_bytes)
         unzipdir = Path(tmp) / "model"
-        with zipfile.ZipFile(archive) as z:
-            z.extractall(unzipdir)
+        # Straight from memory, and of the binaries only this platform's: the other
+        # platforms' libraries are most of a three-platform FMU.
+        with zipfile.ZipFile(io.BytesIO(fmu_bytes)) as z:
+            own = f"binaries/{platform}/"
+            z.extractall(unzipdir, [n for n in z.namelist() if not n.startswith("binaries/") or n.startswith(own)])
         runner = Runner(str(unzipdir))
         setup = time.perf_counter() - t0
         try:
