@@ -58,10 +58,7 @@ pub fn capacity<const N: usize>(
     if N == 4 {
         return Ok(interval_capacity(&a, &b, &dec.null_vector(0), limits));
     }
-    let mut basis = [PerWire::<N>::zeros(); MAX_WIRES];
-    for (k, v) in basis.iter_mut().enumerate().take(N - 3) {
-        *v = dec.null_vector(k);
-    }
+    let basis = dec.null_space();
     simplex_capacity(&a, &b, &basis[..N - 3], limits)
 }
 

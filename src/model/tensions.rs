@@ -241,10 +241,11 @@ pub struct TensionSolution<const N: usize> {
 /// Householder QR of J (n×3), giving τ_p and the null space of Jᵀ.
 #[derive(Clone, Copy, Debug)]
 pub struct Decomposition<const N: usize> {
-    /// Householder vectors v_k (zero above row k), Q = H_0 H_1 H_2, H_k = I − 2 v vᵀ / vᵀv.
+    /// Householder vectors v_k (zero above row k), Q = H_0 H_1 H_2, H_k = I − β_k v vᵀ.
     v: [PerWire<N>; 3],
-    /// vᵀv of each v_k, for Q's products.
-    vv: [f64; 3],
+    /// β_k = 2 / vᵀv, or 0 where v_k = 0 (H_k = I). Kept as a factor, so that applying H_k
+    /// has no division on its dependency chain.
+    beta: [f64; 3],
     /// Upper triangle of R (J = Q [R; 0]).
     r: [[f64; 3]; 3],
 }
@@ -253,7 +254,7 @@ impl<const N: usize> Decomposition<N> {
     pub fn new(j: &Jacobian<N>) -> Result<Self, SolveError> {
         let mut a = *j;
         let mut v = [PerWire::<N>::zeros(); 3];
-        let mut vvs = [0.0; 3];
+        let mut beta = [0.0; 3];
         let mut r = [[0.0; 3]; 3];
         for k in 0..3 {
             let mut norm2 = 0.0;
@@ -268,40 +269,60 @@ impl<const N: usize> Decomposition<N> {
             }
             vk[k] -= alpha;
             let vv = vk.norm_squared();
-            if vv > 0.0 {
-                for c in k..3 {
-                    let mut dot = 0.0;
-                    for i in k..N {
-                        dot += vk[i] * a[(i, c)];
-                    }
-                    let f = 2.0 * dot / vv;
-                    for i in k..N {
-                        a[(i, c)] -= f * vk[i];
-                    }
+            let b = if vv > 0.0 { 2.0 / vv } else { 0.0 };
+            // Column k becomes (…, α, 0, …) by construction; the later columns are reflected.
+            r[k][k] = if vv > 0.0 { alpha } else { a[(k, k)] };
+            for c in k + 1..3 {
+                let mut dot = 0.0;
+                for i in k..N {
+                    dot += vk[i] * a[(i, c)];
                 }
-            }
-            v[k] = vk;
-            vvs[k] = vv;
-            for c in k..3 {
+                let f = b * dot;
+                for i in k..N {
+                    a[(i, c)] -= f * vk[i];
+                }
                 r[k][c] = a[(k, c)];
             }
+            v[k] = vk;
+            beta[k] = b;
         }
         let volume = (r[0][0] * r[1][1] * r[2][2]).abs();
-        let cols = j.column(0).norm() * j.column(1).norm() * j.column(2).norm();
+        // |c_1| |c_2| |c_3| with one square root.
+        let mut sq = [0.0; 3];
+        for i in 0..N {
+            for (c, s) in sq.iter_mut().enumerate() {
+                *s += j[(i, c)] * j[(i, c)];
+            }
+        }
+        let cols = match (sq[0] * sq[1] * sq[2]).sqrt() {
+            c if c > 0.0 && c.is_finite() => c,
+            _ => sq[0].sqrt() * sq[1].sqrt() * sq[2].sqrt(), // (the product under- or overflows)
+        };
         if !(volume > SINGULAR_RATIO * cols) {
             return Err(SolveError::Singular { condition: if volume > 0.0 { cols / volume } else { f64::INFINITY } });
         }
-        Ok(Self { v, vv: vvs, r })
+        Ok(Self { v, beta, r })
+    }
+
+    /// y ← H_k y (H_k touches rows k.. only).
+    #[inline(always)]
+    fn reflect(&self, k: usize, y: &mut PerWire<N>) {
+        let vk = &self.v[k];
+        let mut dot = 0.0;
+        for i in k..N {
+            dot += vk[i] * y[i];
+        }
+        let f = self.beta[k] * dot;
+        for i in k..N {
+            y[i] -= f * vk[i];
+        }
     }
 
     /// Q y (applies H_0 H_1 H_2 to y).
+    #[inline(always)]
     fn q_mul(&self, mut y: PerWire<N>) -> PerWire<N> {
         for k in (0..3).rev() {
-            let (vk, vv) = (&self.v[k], self.vv[k]);
-            if vv > 0.0 {
-                let f = 2.0 * vk.dot(&y) / vv;
-                y -= vk * f;
-            }
+            self.reflect(k, &mut y);
         }
         y
     }
@@ -325,6 +346,69 @@ impl<const N: usize> Decomposition<N> {
         e[3 + k] = 1.0;
         let n = self.q_mul(e);
         if N == 4 && n.sum() < 0.0 { -n } else { n }
+    }
+
+    /// τ_p ([`particular`](Self::particular)) and N ([`null_space`](Self::null_space))
+    /// together, the same values: the r + 1 products with Q, reflection by reflection,
+    /// overlap.
+    #[inline(always)]
+    pub fn particular_and_null_space(&self, w: &Wrench) -> (PerWire<N>, [PerWire<N>; N]) {
+        let r = &self.r;
+        let y0 = w[0] / r[0][0];
+        let y1 = (w[1] - r[0][1] * y0) / r[1][1];
+        let y2 = (w[2] - r[0][2] * y0 - r[1][2] * y1) / r[2][2];
+        let mut y = PerWire::<N>::zeros();
+        y[0] = y0;
+        y[1] = y1;
+        y[2] = y2;
+        let mut basis = self.null_start();
+        for h in [2, 1, 0] {
+            self.reflect(h, &mut y);
+            if h < 2 {
+                for b in basis.iter_mut().take(N - 3) {
+                    self.reflect(h, b);
+                }
+            }
+        }
+        if N == 4 && basis[0].sum() < 0.0 {
+            basis[0] = -basis[0];
+        }
+        (y, basis)
+    }
+
+    /// H_2 e_{3+k} = e_{3+k} − β_2 v_2,{3+k} v_2 for k < r: the first reflection of N's
+    /// columns, which needs no product.
+    #[inline(always)]
+    fn null_start(&self) -> [PerWire<N>; N] {
+        let mut basis = [PerWire::<N>::zeros(); N];
+        let (v2, b2) = (&self.v[2], self.beta[2]);
+        for (k, y) in basis.iter_mut().enumerate().take(N - 3) {
+            let f = b2 * v2[3 + k];
+            for i in 2..N {
+                y[i] = -f * v2[i];
+            }
+            y[3 + k] += 1.0;
+        }
+        basis
+    }
+
+    /// All r = n − 3 columns of N (the first r entries; the rest zero), as [`null_vector`]
+    /// gives them. Q e_{3+k} is formed reflection by reflection for all k together, so that
+    /// the r products overlap, and H_2 e_{3+k} = e_{3+k} − β_2 v_2,{3+k} v_2 needs no product.
+    ///
+    /// [`null_vector`]: Self::null_vector
+    #[inline(always)]
+    pub fn null_space(&self) -> [PerWire<N>; N] {
+        let mut basis = self.null_start();
+        for h in [1, 0] {
+            for y in basis.iter_mut().take(N - 3) {
+                self.reflect(h, y);
+            }
+        }
+        if N == 4 && basis[0].sum() < 0.0 {
+            basis[0] = -basis[0];
+        }
+        basis
     }
 }
 
@@ -366,12 +450,8 @@ fn qr_as<const N: usize, const BALANCE: bool, L: Bounds<N>>(
     limits: &L,
 ) -> Result<TensionSolution<N>, SolveError> {
     let dec = Decomposition::new(j)?;
-    let tau_p = dec.particular(w);
+    let (tau_p, basis) = dec.particular_and_null_space(w);
     let r = N - 3;
-    let mut basis = [PerWire::<N>::zeros(); MAX_WIRES];
-    for (k, b) in basis.iter_mut().enumerate().take(r) {
-        *b = dec.null_vector(k);
-    }
     finish::<N, BALANCE, _>(tau_p, &basis[..r], limits)
 }
 
@@ -456,14 +536,11 @@ fn optimize<const N: usize, L: Bounds<N>>(
 ) -> Result<TensionSolution<N>, SolveError> {
     let tau_p = ln.particular;
     let r = N - 3;
-    let mut basis = [PerWire::<N>::zeros(); MAX_WIRES];
+    let mut basis = [PerWire::<N>::zeros(); N];
     if N == 4 {
         basis[0] = cofactor_r1(j, w)?.1;
     } else {
-        let dec = Decomposition::new(j)?;
-        for (k, b) in basis.iter_mut().enumerate().take(r) {
-            *b = dec.null_vector(k);
-        }
+        basis = Decomposition::new(j)?.null_space();
     }
     let basis = &basis[..r];
     let mut lambda = ln.lambda;
@@ -477,10 +554,7 @@ fn optimize<const N: usize, L: Bounds<N>>(
             return Ok(ln);
         };
         let (vertex, target) = face;
-        let mut ldp = Ldp::<N, N>::new(r);
-        for k in 0..N {
-            ldp.push_pair(|c| basis[c][k], target.lower() - tau_p[k], tau_p[k] - target.upper(k));
-        }
+        let ldp = Ldp::tensions(basis, &tau_p, &target);
         match ldp.solve() {
             Ok(Some(x)) => lambda[..r].copy_from_slice(&x[..r]),
             _ => {
@@ -695,7 +769,10 @@ fn finish<const N: usize, const BALANCE: bool, L: Bounds<N>>(
     basis: &[PerWire<N>],
     limits: &L,
 ) -> Result<TensionSolution<N>, SolveError> {
-    let r = basis.len();
+    // r = n − 3 always: a constant, so that every loop over λ has a known length.
+    let r = N - 3;
+    debug_assert_eq!(basis.len(), r);
+    let basis = &basis[..r];
     let mut lambda = [0.0; N];
     let mut interval = None;
     let feasible;
@@ -707,10 +784,7 @@ fn finish<const N: usize, const BALANCE: bool, L: Bounds<N>>(
             lambda[0] = 0f64.max(lo).min(hi);
         }
     } else {
-        let mut ldp = Ldp::<N, N>::new(r);
-        for k in 0..N {
-            ldp.push_pair(|c| basis[c][k], limits.lower() - tau_p[k], tau_p[k] - limits.upper(k));
-        }
+        let ldp = Ldp::tensions(basis, &tau_p, limits);
         match ldp.solve()? {
             Some(x) => {
                 feasible = true;
@@ -1029,8 +1103,9 @@ fn with_tensions<const N: usize>(
 ) -> Result<TensionSolution<N>, SolveError> {
     let dec = Decomposition::new(j)?;
     let mut lambda = [0.0; N];
+    let basis = dec.null_space();
     for (k, l) in lambda.iter_mut().enumerate().take(N - 3) {
-        *l = dec.null_vector(k).dot(&tau);
+        *l = basis[k].dot(&tau);
     }
     Ok(TensionSolution {
         tensions: tau,
@@ -1280,9 +1355,10 @@ pub const CLOSEST_NORM_WEIGHT: f64 = 1e-8;
 /// at most `D` unknowns and `M` rows. A row holds one constraint a·x ≥ b or a pair,
 /// a·x ≥ b and −a·x ≥ c (a tension's two bounds), whose second shares the first's normal,
 /// norm and product a·x: constraint 2j is row j's first, 2j + 1 its second. The workspace is
-/// sized by the caller (`D` = n for λ, which has r = n − 3 entries) and cleared on every
-/// solve: the hot solve for six wires spent more than half its time clearing a workspace
-/// sized for the largest problem.
+/// sized by the caller (`D` = n for λ, which has r = n − 3 entries; the hot solve for six
+/// wires once spent more than half its time clearing a workspace sized for the largest
+/// problem), and λ's is built in place ([`Ldp::tensions`]). The solve itself works in
+/// vectors of r entries for five to eight wires.
 struct Ldp<const D: usize, const M: usize> {
     dim: usize,
     m: usize,
@@ -1291,17 +1367,41 @@ struct Ldp<const D: usize, const M: usize> {
     a: [[f64; D]; M],
     /// b and c of each row; c = −∞ (never violated) for a single constraint.
     b: [[f64; 2]; M],
-    /// ‖a_j‖ (at least the smallest positive normal), for the distances of violated rows.
-    norm: [f64; M],
+    /// 1/‖a_j‖ (‖a_j‖ at least the smallest positive normal), for the distances of violated
+    /// rows: a product in the scan, where a quotient cost a division per constraint.
+    inv_norm: [f64; M],
     /// max(1, |b|) over the finite b and c, which sets the tolerance: an infinite b (a bound
     /// that is absent) is always met and must not set it.
     scale: f64,
 }
 
+impl<const N: usize> Ldp<N, N> {
+    /// λ's constraints τ_min − τ_p,k ≤ (Bλ)_k ≤ τ_max,k − τ_p,k, k < n, for the r columns of
+    /// `basis` (B), a pair per row, built in place: no workspace to clear first.
+    #[inline(always)]
+    fn tensions<L: Bounds<N>>(basis: &[PerWire<N>], tau_p: &PerWire<N>, limits: &L) -> Self {
+        let dim = basis.len();
+        debug_assert!(dim <= N);
+        let a: [[f64; N]; N] =
+            std::array::from_fn(|k| std::array::from_fn(|c| if c < dim { basis[c][k] } else { 0.0 }));
+        let b: [[f64; 2]; N] = std::array::from_fn(|k| [limits.lower() - tau_p[k], tau_p[k] - limits.upper(k)]);
+        let inv_norm = std::array::from_fn(|k| {
+            1.0 / (0..dim).map(|i| a[k][i] * a[k][i]).sum::<f64>().sqrt().max(f64::MIN_POSITIVE)
+        });
+        let mut scale = 1.0;
+        for v in b.iter().flatten() {
+            if v.is_finite() && v.abs() > scale {
+                scale = v.abs();
+            }
+        }
+        Self { dim, m: N, count: 2 * N, a, b, inv_norm, scale }
+    }
+}
+
 impl<const D: usize, const M: usize> Ldp<D, M> {
     fn new(dim: usize) -> Self {
         debug_assert!(dim <= D);
-        Self { dim, m: 0, count: 0, a: [[0.0; D]; M], b: [[0.0; 2]; M], norm: [0.0; M], scale: 1.0 }
+        Self { dim, m: 0, count: 0, a: [[0.0; D]; M], b: [[0.0; 2]; M], inv_norm: [0.0; M], scale: 1.0 }
     }
 
     /// a·x ≥ b with a = (`a(0)`, …, `a(dim − 1)`).
@@ -1310,94 +1410,104 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
         self.count += 1;
     }
 
-    /// a·x ≥ b and −a·x ≥ c.
-    fn push_pair(&mut self, a: impl Fn(usize) -> f64, b: f64, c: f64) {
-        self.push_row(a, [b, c]);
-        self.count += 2;
-    }
-
     fn push_row(&mut self, a: impl Fn(usize) -> f64, b: [f64; 2]) {
         let row = &mut self.a[self.m];
         for (i, v) in row.iter_mut().enumerate().take(self.dim) {
             *v = a(i);
         }
-        self.norm[self.m] = (0..self.dim).map(|i| row[i] * row[i]).sum::<f64>().sqrt().max(f64::MIN_POSITIVE);
+        self.inv_norm[self.m] = 1.0 / (0..self.dim).map(|i| row[i] * row[i]).sum::<f64>().sqrt().max(f64::MIN_POSITIVE);
         self.b[self.m] = b;
         for b in b {
             if b.is_finite() {
-                self.scale = self.scale.max(b.abs());
+                // (b finite: a compare, not f64::max's NaN handling)
+                self.scale = if b.abs() > self.scale { b.abs() } else { self.scale };
             }
         }
         self.m += 1;
     }
 
-    /// The normal of constraint `c`: a of its row, negated for a pair's second.
+    /// The normal of constraint `c` in its first `K` entries: a of its row, negated for a
+    /// pair's second.
     #[inline(always)]
-    fn normal(&self, c: usize) -> [f64; D] {
-        let a = self.a[c / 2];
-        if c % 2 == 0 { a } else { a.map(|v| -v) }
+    fn normal<const K: usize>(&self, c: usize) -> [f64; K] {
+        let a = &self.a[c / 2];
+        let sign = if c % 2 == 0 { 1.0 } else { -1.0 };
+        std::array::from_fn(|i| if i < D { sign * a[i] } else { 0.0 })
     }
 
     /// Goldfarb–Idnani dual active set with H = I, started at the unconstrained minimum
     /// x = 0. `Ok(None)`: the constraints are inconsistent.
     fn solve(&self) -> Result<Option<[f64; D]>, SolveError> {
-        // λ for five to eight wires with its dimension known at compile time (the loops
-        // unrolled, the same operations in the same order); larger problems as they come.
-        match self.dim {
-            2 if D <= MAX_WIRES => self.solve_in::<2>(),
-            3 if D <= MAX_WIRES => self.solve_in::<3>(),
-            4 if D <= MAX_WIRES => self.solve_in::<4>(),
-            5 if D <= MAX_WIRES => self.solve_in::<5>(),
-            _ => self.solve_in::<0>(),
-        }
+        // λ for five to eight wires in vectors of its dimension, known at compile time (the
+        // loops unrolled, the workspace no larger than it needs); larger problems in vectors
+        // of `D` entries, `dim` of them used.
+        let x = match self.dim {
+            2 if D <= MAX_WIRES => self.solve_in::<2, true>()?.map(|x| self.widen(&x)),
+            3 if D <= MAX_WIRES => self.solve_in::<3, true>()?.map(|x| self.widen(&x)),
+            4 if D <= MAX_WIRES => self.solve_in::<4, true>()?.map(|x| self.widen(&x)),
+            5 if D <= MAX_WIRES => self.solve_in::<5, true>()?.map(|x| self.widen(&x)),
+            _ => self.solve_in::<D, false>()?,
+        };
+        Ok(x)
     }
 
-    /// [`Ldp::solve`] in dimension `K`, or `self.dim` for `K` = 0.
-    fn solve_in<const K: usize>(&self) -> Result<Option<[f64; D]>, SolveError> {
-        let dim = if K > 0 { K } else { self.dim };
-        let dot = |a: &[f64; D], x: &[f64; D]| (0..dim).map(|i| a[i] * x[i]).sum::<f64>();
+    /// x in `D` entries.
+    #[inline(always)]
+    fn widen<const K: usize>(&self, x: &[f64; K]) -> [f64; D] {
+        std::array::from_fn(|i| if i < K { x[i] } else { 0.0 })
+    }
+
+    /// [`Ldp::solve`] in vectors of `K` entries: `dim` = `K` when `FIXED` (then `K` ≤ `D`),
+    /// else `self.dim` ≤ `K` = `D`.
+    #[inline(always)]
+    fn solve_in<const K: usize, const FIXED: bool>(&self) -> Result<Option<[f64; K]>, SolveError> {
+        let dim = if FIXED { K } else { self.dim };
+        let dot = |a: &[f64; K], x: &[f64; K]| (0..dim).map(|i| a[i] * x[i]).sum::<f64>();
         let tol = 1e-12 * self.scale;
-        let mut x = [0.0; D];
-        let mut active = [0usize; D]; // constraint numbers 2j + side
+        let mut x = [0.0; K];
+        let mut active = [0usize; K]; // constraint numbers 2j + side
         let mut is_active = [[false; 2]; M];
-        let mut u = [0.0; D]; // multipliers of the active constraints
+        let mut u = [0.0; K]; // multipliers of the active constraints
         let mut q = 0usize;
-        let mut basis = Basis::<D>::new();
+        let mut basis = Basis::<K>::new();
         let max_iter = 10 * (self.count + dim) + 50;
         let mut iter = 0;
-        loop {
-            // Most violated constraint, measured in distance (|a_j| normalized); −a·x is
-            // −(a·x) exactly, so a pair's second costs no product of its own.
+        // Most violated constraint, measured in distance (|a_j| normalized); −a·x is −(a·x)
+        // exactly, so a pair's second costs no product of its own. Selects, not branches:
+        // which constraint is most violated is data. At x = 0 (`origin`) a·x is 0.
+        let scan = |x: &[f64; K], is_active: &[[bool; 2]; M], origin: bool| {
             let mut p = usize::MAX;
             let mut worst = -tol;
             for j in 0..self.m {
-                let d = dot(&self.a[j], &x);
+                let d = if origin { 0.0 } else { (0..dim).map(|i| self.a[j][i] * x[i]).sum::<f64>() };
                 let [b, c] = self.b[j];
-                let s = (d - b) / self.norm[j];
-                if s < worst && !is_active[j][0] {
-                    worst = s;
-                    p = 2 * j;
-                }
-                let s = (-d - c) / self.norm[j];
-                if s < worst && !is_active[j][1] {
-                    worst = s;
-                    p = 2 * j + 1;
-                }
+                let s = (d - b) * self.inv_norm[j];
+                let take = (s < worst) & !is_active[j][0];
+                worst = if take { s } else { worst };
+                p = if take { 2 * j } else { p };
+                let s = (-d - c) * self.inv_norm[j];
+                let take = (s < worst) & !is_active[j][1];
+                worst = if take { s } else { worst };
+                p = if take { 2 * j + 1 } else { p };
             }
+            p
+        };
+        let mut p = scan(&x, &is_active, true);
+        loop {
             if p == usize::MAX {
                 return Ok(Some(x));
             }
             let bp = self.b[p / 2][p % 2];
-            let np = self.normal(p);
+            let np = self.normal::<K>(p);
             let mut up = 0.0;
             loop {
                 iter += 1;
                 if iter > max_iter {
                     return Err(SolveError::IterationLimit);
                 }
-                let (z, rr) = basis.directions(&np, dim);
-                let zn = (0..dim).map(|i| z[i] * np[i]).sum::<f64>();
-                let np_norm2 = (0..dim).map(|i| np[i] * np[i]).sum::<f64>();
+                let (z, d, rr) = basis.directions(&np, dim);
+                let zn = dot(&z, &np);
+                let np_norm2 = dot(&np, &np);
                 let full_step = zn > 1e-14 * np_norm2;
                 // Partial step: the largest t keeping the active multipliers ≥ 0.
                 let mut t1 = f64::INFINITY;
@@ -1430,8 +1540,9 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
                     is_active[p / 2][p % 2] = true;
                     u[q] = up;
                     q += 1;
-                    // The new normal is orthogonalized against the basis as it is.
-                    basis.rebuild_from(|c| self.normal(c), &active[..q], q - 1, dim);
+                    // z is the new normal orthogonalized against the basis as it is, and d
+                    // its coefficients: the new column, as `rebuild_from` would make it.
+                    basis.append(&z, &d, dim);
                     break;
                 }
                 // Drop constraint l and try p again: the columns before l stay as they are.
@@ -1442,8 +1553,9 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
                     u[i] = u[i + 1];
                 }
                 q -= 1;
-                basis.rebuild_from(|c| self.normal(c), &active[..q], l, dim);
+                basis.rebuild_from(|c| self.normal::<K>(c), &active[..q], l, dim);
             }
+            p = scan(&x, &is_active, false);
         }
     }
 }
@@ -1489,9 +1601,27 @@ impl<const D: usize> Basis<D> {
         }
     }
 
-    /// z = (I − UUᵀ) n (primal direction) and R⁻¹ Uᵀ n (dual direction).
+    /// Appends the column for the normal n given z = (I − UUᵀ) n and d = Uᵀ n as
+    /// [`directions`](Self::directions) computes them: the same operations, in the same
+    /// order, as [`rebuild_from`](Self::rebuild_from) for that normal.
     #[inline(always)]
-    fn directions(&self, n: &[f64; D], dim: usize) -> ([f64; D], [f64; D]) {
+    fn append(&mut self, z: &[f64; D], d: &[f64; D], dim: usize) {
+        let k = self.q;
+        for c in 0..k {
+            self.r[c][k] = d[c];
+        }
+        let norm = (0..dim).map(|i| z[i] * z[i]).sum::<f64>().sqrt();
+        self.r[k][k] = norm;
+        for i in 0..dim {
+            self.u[k][i] = if norm > 0.0 { z[i] / norm } else { 0.0 };
+        }
+        self.q = k + 1;
+    }
+
+    /// z = (I − UUᵀ) n (primal direction), d = Uᵀ n (by Gram–Schmidt twice, as
+    /// [`rebuild_from`](Self::rebuild_from)) and R⁻¹ d (dual direction).
+    #[inline(always)]
+    fn directions(&self, n: &[f64; D], dim: usize) -> ([f64; D], [f64; D], [f64; D]) {
         let mut z = *n;
         let mut d = [0.0; D];
         for _ in 0..2 {
@@ -1511,6 +1641,6 @@ impl<const D: usize> Basis<D> {
             }
             rr[k] = s / self.r[k][k];
         }
-        (z, rr)
+        (z, d, rr)
     }
 }
