@@ -238,6 +238,16 @@ pub struct TensionSolution<const N: usize> {
     pub unbalanced: Wrench,
 }
 
+/// Σ_{i = k}^{n − 1} f(i).
+#[inline(always)]
+fn sum_from<const N: usize>(k: usize, f: impl Fn(usize) -> f64) -> f64 {
+    let mut s = 0.0;
+    for i in k..N {
+        s += f(i);
+    }
+    s
+}
+
 /// Householder QR of J (n×3), giving τ_p and the null space of Jᵀ.
 #[derive(Clone, Copy, Debug)]
 pub struct Decomposition<const N: usize> {
@@ -257,10 +267,7 @@ impl<const N: usize> Decomposition<N> {
         let mut beta = [0.0; 3];
         let mut r = [[0.0; 3]; 3];
         for k in 0..3 {
-            let mut norm2 = 0.0;
-            for i in k..N {
-                norm2 += a[(i, k)] * a[(i, k)];
-            }
+            let norm2 = sum_from::<N>(k, |i| a[(i, k)] * a[(i, k)]);
             let norm = norm2.sqrt();
             let alpha = if a[(k, k)] > 0.0 { -norm } else { norm };
             let mut vk = PerWire::<N>::zeros();
@@ -268,16 +275,13 @@ impl<const N: usize> Decomposition<N> {
                 vk[i] = a[(i, k)];
             }
             vk[k] -= alpha;
-            let vv = vk.norm_squared();
+            // vᵀv = 2‖x‖(‖x‖ + |x_k|) for v = x − αe_k, α = ∓‖x‖: no second sum.
+            let vv = 2.0 * norm * (norm + a[(k, k)].abs());
             let b = if vv > 0.0 { 2.0 / vv } else { 0.0 };
             // Column k becomes (…, α, 0, …) by construction; the later columns are reflected.
             r[k][k] = if vv > 0.0 { alpha } else { a[(k, k)] };
             for c in k + 1..3 {
-                let mut dot = 0.0;
-                for i in k..N {
-                    dot += vk[i] * a[(i, c)];
-                }
-                let f = b * dot;
+                let f = b * sum_from::<N>(k, |i| vk[i] * a[(i, c)]);
                 for i in k..N {
                     a[(i, c)] -= f * vk[i];
                 }
@@ -308,11 +312,7 @@ impl<const N: usize> Decomposition<N> {
     #[inline(always)]
     fn reflect(&self, k: usize, y: &mut PerWire<N>) {
         let vk = &self.v[k];
-        let mut dot = 0.0;
-        for i in k..N {
-            dot += vk[i] * y[i];
-        }
-        let f = self.beta[k] * dot;
+        let f = self.beta[k] * sum_from::<N>(k, |i| vk[i] * y[i]);
         for i in k..N {
             y[i] -= f * vk[i];
         }
@@ -1475,22 +1475,24 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
         // Most violated constraint, measured in distance (|a_j| normalized); −a·x is −(a·x)
         // exactly, so a pair's second costs no product of its own. Selects, not branches:
         // which constraint is most violated is data. At x = 0 (`origin`) a·x is 0.
+        // The rows' first and second constraints are two independent chains of selects, and
+        // the lower-numbered constraint wins a tie between them: the pick of a scan in order.
         let scan = |x: &[f64; K], is_active: &[[bool; 2]; M], origin: bool| {
-            let mut p = usize::MAX;
-            let mut worst = -tol;
+            let (mut p0, mut p1) = (usize::MAX, usize::MAX);
+            let (mut worst0, mut worst1) = (-tol, -tol);
             for j in 0..self.m {
                 let d = if origin { 0.0 } else { (0..dim).map(|i| self.a[j][i] * x[i]).sum::<f64>() };
                 let [b, c] = self.b[j];
                 let s = (d - b) * self.inv_norm[j];
-                let take = (s < worst) & !is_active[j][0];
-                worst = if take { s } else { worst };
-                p = if take { 2 * j } else { p };
+                let take = (s < worst0) & !is_active[j][0];
+                worst0 = if take { s } else { worst0 };
+                p0 = if take { 2 * j } else { p0 };
                 let s = (-d - c) * self.inv_norm[j];
-                let take = (s < worst) & !is_active[j][1];
-                worst = if take { s } else { worst };
-                p = if take { 2 * j + 1 } else { p };
+                let take = (s < worst1) & !is_active[j][1];
+                worst1 = if take { s } else { worst1 };
+                p1 = if take { 2 * j + 1 } else { p1 };
             }
-            p
+            if worst1 < worst0 || (worst1 == worst0 && p1 < p0) { p1 } else { p0 }
         };
         let mut p = scan(&x, &is_active, true);
         loop {
