@@ -1466,7 +1466,8 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
         let tol = 1e-12 * self.scale;
         let mut x = [0.0; K];
         let mut active = [0usize; K]; // constraint numbers 2j + side
-        let mut is_active = [[false; 2]; M];
+        // b and c of each row as the scan sees them: −∞ (always met) for an active constraint.
+        let mut open = self.b;
         let mut u = [0.0; K]; // multipliers of the active constraints
         let mut q = 0usize;
         let mut basis = Basis::<K>::new();
@@ -1477,24 +1478,24 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
         // which constraint is most violated is data. At x = 0 (`origin`) a·x is 0.
         // The rows' first and second constraints are two independent chains of selects, and
         // the lower-numbered constraint wins a tie between them: the pick of a scan in order.
-        let scan = |x: &[f64; K], is_active: &[[bool; 2]; M], origin: bool| {
+        let scan = |x: &[f64; K], open: &[[f64; 2]; M], origin: bool| {
             let (mut p0, mut p1) = (usize::MAX, usize::MAX);
             let (mut worst0, mut worst1) = (-tol, -tol);
             for j in 0..self.m {
                 let d = if origin { 0.0 } else { (0..dim).map(|i| self.a[j][i] * x[i]).sum::<f64>() };
-                let [b, c] = self.b[j];
+                let [b, c] = open[j];
                 let s = (d - b) * self.inv_norm[j];
-                let take = (s < worst0) & !is_active[j][0];
+                let take = s < worst0;
                 worst0 = if take { s } else { worst0 };
                 p0 = if take { 2 * j } else { p0 };
                 let s = (-d - c) * self.inv_norm[j];
-                let take = (s < worst1) & !is_active[j][1];
+                let take = s < worst1;
                 worst1 = if take { s } else { worst1 };
                 p1 = if take { 2 * j + 1 } else { p1 };
             }
             if worst1 < worst0 || (worst1 == worst0 && p1 < p0) { p1 } else { p0 }
         };
-        let mut p = scan(&x, &is_active, true);
+        let mut p = scan(&x, &open, true);
         loop {
             if p == usize::MAX {
                 return Ok(Some(x));
@@ -1539,7 +1540,7 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
                 up += t;
                 if full_step && t2 <= t1 {
                     active[q] = p;
-                    is_active[p / 2][p % 2] = true;
+                    open[p / 2][p % 2] = f64::NEG_INFINITY;
                     u[q] = up;
                     q += 1;
                     // z is the new normal orthogonalized against the basis as it is, and d
@@ -1549,7 +1550,7 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
                 }
                 // Drop constraint l and try p again: the columns before l stay as they are.
                 let dropped = active[l];
-                is_active[dropped / 2][dropped % 2] = false;
+                open[dropped / 2][dropped % 2] = self.b[dropped / 2][dropped % 2];
                 for i in l..q - 1 {
                     active[i] = active[i + 1];
                     u[i] = u[i + 1];
@@ -1557,7 +1558,7 @@ impl<const D: usize, const M: usize> Ldp<D, M> {
                 q -= 1;
                 basis.rebuild_from(|c| self.normal::<K>(c), &active[..q], l, dim);
             }
-            p = scan(&x, &is_active, false);
+            p = scan(&x, &open, false);
         }
     }
 }
