@@ -90,3 +90,52 @@ fn check_writes_a_row_per_material_level_and_tool() {
     assert!((steel["cut_force_n"].as_f64().unwrap() - 46500.0).abs() < 1e-6);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A reader that goes away (`cablecut check | head -1`) ends the program by SIGPIPE, as it
+/// does any Unix tool, not with a panic on the failed write.
+#[cfg(unix)]
+#[test]
+fn a_closed_pipe_ends_quietly() {
+    use std::io::Read;
+    use std::os::unix::process::ExitStatusExt;
+    use std::process::Stdio;
+    let dir = scratch("pipe");
+    let mut child = Command::new(BIN)
+        .args(["check", "--out", dir.to_str().unwrap()])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // the reader leaves before the first line
+    let mut stderr = String::new();
+    child.stderr.take().unwrap().read_to_string(&mut stderr).unwrap();
+    let status = child.wait().unwrap();
+    assert_eq!(status.signal(), Some(libc::SIGPIPE), "{status:?}, stderr: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// With `limits.motor_torque_max`, `check` says so and its verdicts use the motors' bound:
+/// at 450 N·m even aluminium fails (at 3.08 s, where its capacity drops to 0.418).
+#[test]
+fn check_with_a_motor_torque_limit() {
+    let dir = scratch("check-motor");
+    std::fs::create_dir_all(&dir).unwrap();
+    let scenario = dir.join("motor.toml");
+    std::fs::write(&scenario, "[limits]\nmotor_torque_max = 450.0\n").unwrap();
+    let out = run(&["check", "--scenario", scenario.to_str().unwrap(), "--out", dir.to_str().unwrap()]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("and the motors' T_max = 450 N·m"), "{stdout}");
+    assert!(stdout.contains("0 of 40 feasible"), "{stdout}");
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(dir.join("check.json")).unwrap()).unwrap();
+    assert_eq!(v["motor_torque_max_nm"], 450.0);
+    let al = v["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["material"] == "aluminium" && r["level"] == "min" && r["dull_tool"] == false)
+        .unwrap();
+    assert!((al["first_infeasible_s"].as_f64().unwrap() - 3.08).abs() < 1e-9, "{al}");
+    assert!((al["least_capacity"].as_f64().unwrap() - 0.418).abs() < 1e-3, "{al}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

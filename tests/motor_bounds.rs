@@ -218,3 +218,207 @@ fn motor_below_tension_min_is_infeasible() {
         assert!(s.solution.tensions.iter().all(|t| t.is_finite()));
     }
 }
+
+// --- The motors' bounds in the design studies: `check` and the workspace map -------------
+
+#[path = "../benches/common/capacity_lp.rs"]
+mod capacity_lp;
+
+use cablecut::model::capacity::capacity;
+use cablecut::model::math::{Jacobian, Wrench};
+use cablecut::model::pathcheck::check_path;
+use cablecut::model::scenario::SpoolAccelerationSpec;
+use cablecut::model::tensions::{TensionLimits, WireLimits};
+use cablecut::model::workspace::{StaticCut, grid};
+use capacity_lp::{Lp, clarabel_capacity};
+use common::{Rng, cases, random_machine, random_pose, random_wrench};
+
+/// Capacity with a bound per wire against Clarabel's LP over (τ, s) with the same bounds:
+/// random machines, poses and wrenches; each τ_max,i drawn around τ_max, some below the rest
+/// tension, so that every kind of range (none, from 0, from some s_lo > 0) occurs.
+fn per_wire_capacity_against_clarabel<const N: usize>(seed: u64) {
+    let mut rng = Rng::new(seed);
+    let (mut compared, mut none, mut lifted, mut unknown) = (0, 0, 0, 0);
+    let mut worst = 0.0f64;
+    for case in 0..cases(40, 300) {
+        let m = random_machine::<N>(&mut rng);
+        let pose = random_pose(&mut rng, &m);
+        let Some(w) = Wires::at(&m, &pose) else { continue };
+        let j: Jacobian<N> = w.jacobian;
+        let w0 = Wrench::new(rng.range(-20.0, 20.0), m.mass * 9.81 + rng.range(0.0, 50.0), rng.range(-2.0, 2.0));
+        let w1 = random_wrench(&mut rng, 50.0, 5000.0);
+        let min = rng.range(0.0, 50.0);
+        let max = min + rng.log_range(200.0, 7e4);
+        let upper = PerWire::<N>::from_fn(|_, _| min + (max - min) * rng.range(0.05, 1.0));
+        let lim = WireLimits::with_upper(&TensionLimits { min, max }, &upper);
+        let Ok(ours) = capacity(&j, &w0, &w1, &lim) else { continue };
+        let (top, bottom) =
+            (clarabel_capacity(&j, &w0, &w1, &lim, 1.0, 1e-11), clarabel_capacity(&j, &w0, &w1, &lim, -1.0, 1e-11));
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1.0);
+        match (top, bottom, ours.range) {
+            (Lp::Optimal(hi), Lp::Optimal(lo), Some((a, b))) => {
+                let d = rel(b, hi).max(rel(a, lo));
+                assert!(d <= 1e-6, "N = {N}, case {case}: ours [{a}, {b}], Clarabel [{lo}, {hi}]");
+                worst = worst.max(d);
+                compared += 1;
+                lifted += usize::from(a > 0.0);
+            }
+            (Lp::Infeasible, _, None) => none += 1,
+            (Lp::Unknown(_), _, _) | (_, Lp::Unknown(_), _) => unknown += 1,
+            (top, bottom, range) => panic!("N = {N}, case {case}: Clarabel {top:?} / {bottom:?}, ours {range:?}"),
+        }
+    }
+    eprintln!(
+        "N = {N}: {compared} compared (worst {worst:.1e}, {lifted} from s_lo > 0), {none} empty, {unknown} unknown"
+    );
+    assert!(compared >= cases(10, 100) && none > 0, "too few cases of a kind: {compared} compared, {none} empty");
+    assert!(unknown * 20 <= compared, "Clarabel failed too often: {unknown}");
+}
+
+#[test]
+fn per_wire_capacity_matches_clarabel_n4() {
+    per_wire_capacity_against_clarabel::<4>(41);
+}
+
+#[test]
+fn per_wire_capacity_matches_clarabel_n6() {
+    per_wire_capacity_against_clarabel::<6>(61);
+}
+
+/// Equal bounds per wire are the common bound: the same capacity, bit for bit.
+#[test]
+fn equal_per_wire_bounds_give_the_same_capacity() {
+    fn same<const N: usize>(seed: u64) {
+        let mut rng = Rng::new(seed);
+        for _ in 0..200 {
+            let m = random_machine::<N>(&mut rng);
+            let pose = random_pose(&mut rng, &m);
+            let Some(w) = Wires::at(&m, &pose) else { continue };
+            let w0 = Wrench::new(0.0, m.mass * 9.81, 0.0);
+            let w1 = random_wrench(&mut rng, 50.0, 5000.0);
+            let lim = TensionLimits { min: 10.0, max: rng.log_range(300.0, 1e4) };
+            let wide = WireLimits::with_upper(&lim, &PerWire::<N>::repeat(f64::INFINITY));
+            assert_eq!(capacity(&w.jacobian, &w0, &w1, &lim).ok(), capacity(&w.jacobian, &w0, &w1, &wide).ok());
+        }
+    }
+    same::<4>(5);
+    same::<6>(6);
+    same::<8>(8);
+}
+
+/// `check` with `limits.motor_torque_max` gives the full run's verdict at every sample (the
+/// same feasible count and first infeasible time), for every material of Table 1 at its
+/// highest energy with a dull tool and at its lowest with a sharp one, with β̈ by backward
+/// difference (the default) and analytic. At 450 N·m some of them fail where they pass
+/// without the motors' bound; at 1e9 N·m the verdicts are those without it.
+#[test]
+fn path_check_with_motor_bound_agrees_with_full_runs() {
+    use cablecut::model::cutting::MATERIALS;
+    use cablecut::model::scenario::{EnergyLevel, EnergySpec};
+    let (mut motor_failures, mut failures_without) = (0, 0);
+    for analytic in [false, true] {
+        for m in &MATERIALS {
+            for (level, dull) in [(EnergyLevel::Max, true), (EnergyLevel::Min, false)] {
+                let mut s = Scenario::default();
+                s.material.name = m.key.into();
+                s.material.specific_energy = EnergySpec::Level(level);
+                s.material.dull_tool = dull;
+                if analytic {
+                    s.simulation.spool_acceleration = SpoolAccelerationSpec::Analytic;
+                }
+                let u = s.specific_energy().unwrap();
+                let without = check_path(&s.params::<4>().unwrap(), s.simulation.sample_times(), u).unwrap();
+                failures_without += usize::from(!without.feasible);
+                for t_max in [450.0, 1e9] {
+                    s.limits.motor_torque_max = Some(t_max);
+                    let params = s.params::<4>().unwrap();
+                    let check = check_path(&params, s.simulation.sample_times(), u).unwrap();
+                    let mut sim = Simulation::new(params);
+                    let (mut bad, mut first) = (0, None);
+                    for t in s.simulation.sample_times() {
+                        let step = sim.evaluate(t, &sim.planned_tip(t), u, &Wrench::zeros()).unwrap();
+                        if !step.solution.feasible {
+                            bad += 1;
+                            first.get_or_insert(t);
+                        }
+                        sim.commit(&step);
+                    }
+                    let case = format!("{} {level:?} dull {dull}, T_max {t_max}, analytic β̈ {analytic}", m.key);
+                    assert_eq!((check.infeasible_samples, check.first_infeasible), (bad, first), "{case}");
+                    assert_eq!(check.feasible, bad == 0, "{case}");
+                    if t_max == 1e9 {
+                        assert_eq!(check, without, "{case}");
+                    } else {
+                        assert!(check.infeasible_samples >= without.infeasible_samples, "{case}");
+                        assert!(check.least_capacity <= without.least_capacity, "{case}");
+                        motor_failures += usize::from(!check.feasible && without.feasible);
+                    }
+                }
+                s.limits.motor_torque_max = None;
+            }
+        }
+    }
+    eprintln!("failing without the motors: {failures_without}; failing only with them: {motor_failures}");
+    assert!(motor_failures > 0, "450 N·m fails no path that passes without it");
+}
+
+/// The workspace map with `limits.motor_torque_max` = T_max takes each wire's static bound
+/// T_max/r_p (eq. 3 at rest): for the paper's equal spools that is the map with
+/// `tension_max` = T_max/r_p, point for point and bit for bit; for the six-wire machine with
+/// two smaller spools, the per-wire solve and capacity with min(τ_max, T_max/r_p,i). A motor
+/// strong enough never to bind leaves the map as it is.
+#[test]
+fn workspace_takes_the_motors_static_bound() {
+    let paper = Scenario::default();
+    let r_p = paper.spools.radius.get(0);
+    assert!((0..4).all(|i| paper.spools.radius.get(i) == r_p));
+    let map = |s: &Scenario| {
+        let params = s.params::<4>().unwrap();
+        let cut = StaticCut::new(&params, 0.0, common::PAPER_ENERGY);
+        grid(&params.machine, 21).into_iter().map(|tip| cut.evaluate(tip)).collect::<Vec<_>>()
+    };
+    let none = map(&paper);
+    let t_max = 0.5 * paper.limits.tension_max * r_p;
+    let mut motor = paper.clone();
+    motor.limits.motor_torque_max = Some(t_max);
+    let mut rope = paper.clone();
+    rope.limits.tension_max = t_max / r_p;
+    let (with_motor, with_rope) = (map(&motor), map(&rope));
+    assert_eq!(with_motor, with_rope);
+    assert!(with_motor.iter().zip(&none).all(|(a, b)| a.capacity.capacity() <= b.capacity.capacity()));
+    assert!(with_motor.iter().zip(&none).any(|(a, b)| a.capacity.capacity() < b.capacity.capacity()));
+    let mut strong = paper.clone();
+    strong.limits.motor_torque_max = Some(1e9);
+    assert_eq!(map(&strong), none);
+
+    let mut six = Scenario::from_toml(SIX).unwrap();
+    // T_max/r_p,i = 10 and 12.5 kN, below the rope's 70 kN.
+    let t_max = 500.0;
+    six.limits.motor_torque_max = Some(t_max);
+    let params = six.params::<6>().unwrap();
+    let cut = StaticCut::new(&params, 0.0, common::PAPER_ENERGY);
+    let upper = PerWire::<6>::from_fn(|i, _| t_max / six.spools.radius.get(i));
+    let lim = WireLimits::with_upper(&params.limits, &upper);
+    // (A smaller spool holds more tension for the same torque.)
+    assert!(lim.max[0] < lim.max[4] && lim.max[4] < params.limits.max, "{lim:?}");
+    let (mut feasible, mut regular) = (0, 0);
+    for tip in grid(&params.machine, 15) {
+        let p = cut.evaluate(tip);
+        let Some(j) = cut.jacobian(&tip) else { continue };
+        let (Ok(s), Ok(c)) =
+            (cablecut::model::tensions::solve(&j, &(cut.w0 + cut.w1), &lim), capacity(&j, &cut.w0, &cut.w1, &lim))
+        else {
+            continue;
+        };
+        regular += 1;
+        feasible += usize::from(s.feasible);
+        assert_eq!((p.feasible, p.margin, p.capacity), (s.feasible, s.margin, c), "tip {tip:?}");
+    }
+    let free = StaticCut::new(&Scenario::from_toml(SIX).unwrap().params::<6>().unwrap(), 0.0, common::PAPER_ENERGY);
+    let without = grid(&params.machine, 15).into_iter().filter(|&tip| free.evaluate(tip).feasible).count();
+    eprintln!("six wires, T_max = {t_max} N·m: {feasible} of {regular} regular points feasible ({without} without)");
+    assert!(
+        feasible > 0 && feasible < without,
+        "{feasible} feasible, {without} without the motors: no test of the bound"
+    );
+}

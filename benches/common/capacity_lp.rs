@@ -4,7 +4,7 @@
 #![allow(dead_code)]
 
 use cablecut::model::math::{Jacobian, Wrench};
-use cablecut::model::tensions::TensionLimits;
+use cablecut::model::tensions::Bounds;
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, ZeroConeT};
 
@@ -19,26 +19,26 @@ pub enum Lp {
     Unknown(SolverStatus),
 }
 
-/// Clarabel LP: max `sign`·s s.t. Jᵀτ = w0 + s w1, τ_min ≤ τ ≤ τ_max, s ≥ 0 (τ in units of
-/// τ_max), to the gap and feasibility tolerance `tol`.
-pub fn clarabel_capacity<const N: usize>(
+/// Clarabel LP: max `sign`·s s.t. Jᵀτ = w0 + s w1, τ_min ≤ τ_i ≤ τ_max,i, s ≥ 0 (τ in units
+/// of the largest τ_max,i), to the gap and feasibility tolerance `tol`.
+pub fn clarabel_capacity<const N: usize, L: Bounds<N>>(
     j: &Jacobian<N>,
     w0: &Wrench,
     w1: &Wrench,
-    lim: &TensionLimits,
+    lim: &L,
     sign: f64,
     tol: f64,
 ) -> Lp {
-    let t = lim.max;
+    let t = lim.upper_size().max(1.0);
     let n1 = N + 1;
     let mut rows: Vec<Vec<f64>> =
         (0..3).map(|r| (0..n1).map(|c| if c < N { j[(c, r)] } else { -w1[r] / t }).collect()).collect();
     let mut b: Vec<f64> = (0..3).map(|r| w0[r] / t).collect();
     for i in 0..N {
         rows.push((0..n1).map(|c| if c == i { 1.0 } else { 0.0 }).collect());
-        b.push(1.0);
+        b.push(lim.upper(i) / t);
         rows.push((0..n1).map(|c| if c == i { -1.0 } else { 0.0 }).collect());
-        b.push(-lim.min / t);
+        b.push(-lim.lower() / t);
     }
     rows.push((0..n1).map(|c| if c == N { -1.0 } else { 0.0 }).collect());
     b.push(0.0);

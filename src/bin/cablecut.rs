@@ -85,6 +85,13 @@ const FIGURES: [&str; 6] = [
 ];
 
 fn main() -> ExitCode {
+    // A closed pipe (`cablecut check | head`) ends the program quietly, as it does any Unix
+    // tool: Rust ignores SIGPIPE, and `println!` then panics on the failed write.
+    #[cfg(unix)]
+    // SAFETY: at the start of main, before any thread exists; SIG_DFL is a valid action.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Simulate(args) => simulate(&args),

@@ -18,7 +18,7 @@
 //! 0 where no s ≥ 0 is feasible, +∞ where the bounds never stop the scaling (w₁ = 0).
 
 use super::math::{Jacobian, PerWire, Wrench};
-use super::tensions::{Decomposition, MAX_WIRES, SolveError, TensionLimits};
+use super::tensions::{Bounds, Decomposition, MAX_WIRES, SolveError};
 
 /// The capacity of one pose for one wrench direction.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -46,11 +46,11 @@ impl Capacity {
 }
 
 /// The capacity of the pose with Jacobian `j` for w(s) = `w0` + s `w1` (see the module docs).
-pub fn capacity<const N: usize>(
+pub fn capacity<const N: usize, L: Bounds<N>>(
     j: &Jacobian<N>,
     w0: &Wrench,
     w1: &Wrench,
-    limits: &TensionLimits,
+    limits: &L,
 ) -> Result<Capacity, SolveError> {
     let dec = Decomposition::new(j)?;
     let a = dec.particular(w0);
@@ -67,11 +67,11 @@ pub fn capacity<const N: usize>(
 /// n_i = 0 bounds s directly. With s ≥ 0 these inequalities α s ≤ β are the whole answer:
 /// s* = min β/α over α > 0, s_lo = max(0, max β/α over α < 0), empty if some α = 0 has
 /// β < 0 or s_lo > s*.
-pub fn interval_capacity<const N: usize>(
+pub fn interval_capacity<const N: usize, L: Bounds<N>>(
     a: &PerWire<N>,
     b: &PerWire<N>,
     n: &PerWire<N>,
-    limits: &TensionLimits,
+    limits: &L,
 ) -> Capacity {
     // Lines λ = p + q s.
     let mut lower = [(0.0, 0.0); MAX_WIRES];
@@ -92,15 +92,15 @@ pub fn interval_capacity<const N: usize>(
     for i in 0..N {
         let line = |tau: f64| ((tau - a[i]) / n[i], -b[i] / n[i]);
         if n[i] > 0.0 {
-            lower[nl] = line(limits.min);
-            upper[nu] = line(limits.max);
+            lower[nl] = line(limits.lower());
+            upper[nu] = line(limits.upper(i));
         } else if n[i] < 0.0 {
-            lower[nl] = line(limits.max);
-            upper[nu] = line(limits.min);
+            lower[nl] = line(limits.upper(i));
+            upper[nu] = line(limits.lower());
         } else {
-            // τ_min ≤ a_i + b_i s ≤ τ_max
-            bound(-b[i], a[i] - limits.min);
-            bound(b[i], limits.max - a[i]);
+            // τ_min ≤ a_i + b_i s ≤ τ_max,i
+            bound(-b[i], a[i] - limits.lower());
+            bound(b[i], limits.upper(i) - a[i]);
             continue;
         }
         nl += 1;
@@ -299,15 +299,15 @@ impl Lp {
 /// (a·x − t ≤ rhs), pivots it in at the most violated row so that the basis is feasible, and
 /// minimizes it; t* > 0 proves that no s ≥ 0 is feasible. Scaled so that every entry is of
 /// order 1: tensions by T = max(τ_min, finite τ_max, 1), s by T/‖b‖∞.
-fn simplex_capacity<const N: usize>(
+fn simplex_capacity<const N: usize, L: Bounds<N>>(
     a: &PerWire<N>,
     b: &PerWire<N>,
     basis: &[PerWire<N>],
-    limits: &TensionLimits,
+    limits: &L,
 ) -> Result<Capacity, SolveError> {
     let r = basis.len();
     let bmax = b.amax();
-    let scale = limits.min.abs().max(if limits.max.is_finite() { limits.max.abs() } else { 0.0 }).max(1.0);
+    let scale = limits.lower().abs().max(limits.upper_size()).max(1.0);
     // b = 0: w₁ = 0, the same verdict at every s.
     let bs = if bmax > 0.0 { bmax } else { 1.0 };
     let mut lp = Lp::new(r, 2 * N);
@@ -317,8 +317,8 @@ fn simplex_capacity<const N: usize>(
         lp.row(sign * b[i] / bs, &c[..r], rhs / scale);
     };
     for i in 0..N {
-        row(1.0, limits.max - a[i], i);
-        row(-1.0, a[i] - limits.min, i);
+        row(1.0, limits.upper(i) - a[i], i);
+        row(-1.0, a[i] - limits.lower(), i);
     }
     if !lp.phase1()? {
         return Ok(Capacity { range: None });

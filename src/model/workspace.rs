@@ -11,6 +11,9 @@
 //! [margin](super::tensions::margin) of the least-norm tensions for w(1) (negative where
 //! infeasible: the balanced least-violation tensions), and `capacity` the largest s ≥ 0
 //! with w(s) feasible ([`capacity::capacity`]).
+//!
+//! With `limits.motor_torque_max`, each wire's upper bound is also what its motor holds at
+//! rest, τ_max,i = min(τ_max, T_max/r_p) (eq. 3 with β̇ = β̈ = 0: the map is static).
 
 use nalgebra::Rotation2;
 
@@ -18,9 +21,9 @@ use super::capacity::{self, Capacity};
 use super::dynamics;
 use super::geometry::Machine;
 use super::kinematics::Wires;
-use super::math::{Pose, Twist, Vec2, Wrench};
+use super::math::{PerWire, Pose, Twist, Vec2, Wrench};
 use super::scenario::Params;
-use super::tensions::{self, TensionLimits};
+use super::tensions::{self, WireLimits};
 
 /// One point of the map.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -51,7 +54,8 @@ pub struct StaticCut<const N: usize> {
     /// R(φ) r_C2/P: from P to the tip.
     tip_offset: Vec2,
     phi: f64,
-    limits: TensionLimits,
+    /// [τ_min, τ_max,i]: τ_max, or the motor's static bound where it is lower.
+    limits: WireLimits<N>,
     /// w₀ = [0, m g, 0]ᵀ and w₁ = −F_c c (eqs. 2, 24, 25).
     pub w0: Wrench,
     pub w1: Wrench,
@@ -85,12 +89,19 @@ impl<const N: usize> StaticCut<N> {
         let cut_force = cutting.cutting_force(wp.depth, specific_energy);
         let c = contact_direction(wp.slope(), cutting.thrust_ratio(), &tip_offset);
         let w0 = dynamics::required_wrench(&params.machine, &Twist::zeros(), &Wrench::zeros());
+        let upper = match params.motor_torque_max {
+            Some(t_max) => {
+                let rest = PerWire::<N>::zeros();
+                dynamics::motor_tension_bound(&params.machine, t_max, &rest, &rest)
+            }
+            None => PerWire::repeat(params.limits.max),
+        };
         Self {
             machine: params.machine.clone(),
             attachments,
             tip_offset,
             phi,
-            limits: params.limits,
+            limits: WireLimits::with_upper(&params.limits, &upper),
             w0,
             w1: -c * cut_force,
             cut_force,

@@ -119,11 +119,17 @@ pub fn workspace(args: &WorkspaceArgs) -> Result<(), Failure> {
         n as f64 / map.seconds / 1e6
     );
     println!(
-        "cut:       {} at u_t = {} J/mm³{}: F_c = {} N, direction W1 → W2, no inertia",
+        "cut:       {} at u_t = {} J/mm³{}: F_c = {} N, direction W1 → W2, no inertia{}",
         scenario.material.name,
         scenario.specific_energy().map_err(|e| Failure::Input(e.to_string()))? / 1e9,
         if scenario.material.dull_tool { " × 1.25 (dull tool)" } else { "" },
-        fixed(map.cut_force, 1)
+        fixed(map.cut_force, 1),
+        if scenario.limits.motor_torque_max.is_some() {
+            format!("; tensions within [{}, {}] N", scenario.limits.tension_min, scenario.limits.tension_max)
+                + &motor_note(&scenario, "at rest, τ_max,i = T_max/r_p")
+        } else {
+            String::new()
+        }
     );
     println!(
         "feasible:  at s = 1 at {feasible} of {n} points ({} %); some s ≥ 0 at {some}; singular or zero-length at {}",
@@ -196,7 +202,14 @@ struct CheckReport {
     cut_samples: usize,
     tension_min_n: f64,
     tension_max_n: f64,
+    /// `limits.motor_torque_max` (N·m), `null` without.
+    motor_torque_max_nm: Option<f64>,
     rows: Vec<CheckRow>,
+}
+
+/// "; motors T_max = … N·m (…)" where the scenario bounds the motors' torque, else "".
+fn motor_note(scenario: &Scenario, how: &str) -> String {
+    scenario.limits.motor_torque_max.map_or(String::new(), |t| format!(" and the motors' T_max = {t} N·m ({how})"))
 }
 
 pub fn check(args: &CheckArgs) -> Result<(), Failure> {
@@ -205,12 +218,13 @@ pub fn check(args: &CheckArgs) -> Result<(), Failure> {
     let (rows, samples, cut_samples) = per_wires!(scenario.wires(), check_all, &scenario)?;
     let seconds = start.elapsed().as_secs_f64();
     println!(
-        "check: {} wires, {samples} samples (t = {} … {} s), tensions within [{}, {}] N; {} cases in {} s",
+        "check: {} wires, {samples} samples (t = {} … {} s), tensions within [{}, {}] N{}; {} cases in {} s",
         scenario.wires(),
         secs(scenario.simulation.sample_times().next().unwrap_or(0.0)),
         secs(scenario.simulation.end_time),
         scenario.limits.tension_min,
         scenario.limits.tension_max,
+        motor_note(&scenario, "τ_max,i = (T_max − c_m β̇ − I_p β̈)/r_p at each sample"),
         rows.len(),
         fixed(seconds, 3)
     );
@@ -242,6 +256,7 @@ pub fn check(args: &CheckArgs) -> Result<(), Failure> {
         cut_samples,
         tension_min_n: scenario.limits.tension_min,
         tension_max_n: scenario.limits.tension_max,
+        motor_torque_max_nm: scenario.limits.motor_torque_max,
         rows,
     };
     create(&args.out)?;
