@@ -302,11 +302,11 @@ fn two_instances_trade_states() {
         Op::FreeState { t: b, slot: 1, null: false },
     ];
     let host = call_sequence(&Sequence { prelude: Prelude::Initialized { logging_on: true }, ops }, Strict::default());
-    let ok = |f: &str| host.tally.get(f).map_or(0, |t| t.0);
-    let refused = |f: &str| host.tally.get(f).map_or(0, |t| t.1);
-    assert_eq!((ok("fmi2DoStep"), refused("fmi2DoStep")), (90, 1), "{:?}", host.tally);
-    assert_eq!(ok("fmi2DeSerializeFMUstate"), 2, "{:?}", host.tally);
-    assert_eq!((ok("fmi2SetFMUstate"), refused("fmi2SetFMUstate")), (2, 2), "{:?}", host.tally);
+    let ok = |f: &str| host.tally().get(f).map_or(0, |t| t.0);
+    let refused = |f: &str| host.tally().get(f).map_or(0, |t| t.1);
+    assert_eq!((ok("fmi2DoStep"), refused("fmi2DoStep")), (90, 1), "{:?}", host.tally());
+    assert_eq!(ok("fmi2DeSerializeFMUstate"), 2, "{:?}", host.tally());
+    assert_eq!((ok("fmi2SetFMUstate"), refused("fmi2SetFMUstate")), (2, 2), "{:?}", host.tally());
 }
 
 /// The strategy reaches the deep states: successful steps, state round trips, restores.
@@ -319,7 +319,7 @@ fn sequences_reach_steps_and_state_round_trips() {
     let mut tally = std::collections::BTreeMap::<&str, (u64, u64)>::new();
     for _ in 0..100 {
         let seq = strategy.new_tree(&mut runner).unwrap().current();
-        for (&f, &(ok, no)) in &call_sequence(&seq, Strict::default()).tally {
+        for (&f, &(ok, no)) in call_sequence(&seq, Strict::default()).tally() {
             let e = tally.entry(f).or_default();
             e.0 += ok;
             e.1 += no;

@@ -28,8 +28,11 @@ use std::ptr::{NonNull, null, null_mut};
 use fmi2_export::types::*;
 use fmi2_export::{Causality, Instance as Exported, Model, Type, Variability, Variable, state};
 
+use std::collections::BTreeMap;
+
 use crate::api::Api;
 use crate::log::{self, Keep, Log};
+use crate::slots::{Kind, SlotLog, Slots};
 
 // -----------------------------------------------------------------------------------------
 // Arguments
@@ -508,29 +511,6 @@ fn callbacks(kind: Callbacks, log: &Log) -> fmi2CallbackFunctions {
 // -----------------------------------------------------------------------------------------
 // The host
 
-struct Live {
-    c: fmi2Component,
-    log: Box<Log>,
-    /// The communication point as the host tracks it.
-    time: f64,
-    fatal: bool,
-}
-
-#[derive(Default)]
-struct Slot {
-    live: Option<Live>,
-    /// The address of the instance last freed from this slot.
-    stale: usize,
-}
-
-/// What a Target resolved to.
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-enum Kind {
-    Live(usize),
-    /// NULL, freed or foreign: not an instance.
-    Dead,
-}
-
 /// Options of the checks.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Strict {
@@ -555,19 +535,22 @@ pub struct Host<'a, M: Model> {
     api: &'a Api,
     table: &'static [Variable<M::Key>],
     rows: Rows,
-    slots: [Slot; 2],
+    slots: Slots<Log>,
     /// The host's fmi2FMUstate variables.
     states: [fmi2FMUstate; 8],
     last_bytes: Vec<u8>,
-    foreign: Box<[u64; 64]>,
     strict: Strict,
     /// Set when the last DoStep of an instance succeeded.
     stepped_ok: [bool; 2],
-    pub calls: u64,
-    /// The calls that returned fmi2Fatal, with the instance's last log message.
-    pub fatals: Vec<String>,
-    /// Per function, how many calls returned fmi2OK or fmi2Warning, and how many did not.
-    pub tally: std::collections::BTreeMap<&'static str, (u64, u64)>,
+}
+
+impl SlotLog for Log {
+    fn breaches(&self) -> Option<Vec<String>> {
+        (self.violations() > 0).then(|| self.problems())
+    }
+    fn last_text(&self) -> String {
+        self.last()
+    }
 }
 
 const SENTINEL_BITS: u64 = 0x7ff4_dead_beef_0bad;
@@ -588,106 +571,43 @@ impl<'a, M: Model> Host<'a, M> {
             api,
             table,
             rows,
-            slots: Default::default(),
+            slots: Slots::new("fmi2"),
             states: [null_mut(); 8],
             last_bytes: Vec::new(),
-            foreign: Box::new([0x5a5a_5a5a_5a5a_5a5a; 64]),
             strict,
             stepped_ok: [false; 2],
-            calls: 0,
-            fatals: Vec::new(),
-            tally: Default::default(),
         }
+    }
+
+    /// Per function, how many calls returned fmi2OK or fmi2Warning, and how many did not.
+    pub fn tally(&self) -> &BTreeMap<&'static str, (u64, u64)> {
+        &self.slots.tally
+    }
+
+    /// The calls made.
+    pub fn calls(&self) -> u64 {
+        self.slots.calls
     }
 
     fn resolve(&self, t: Target) -> (fmi2Component, Kind) {
-        let slot = match t {
-            Target::A => 0,
-            Target::B => 1,
-            Target::Null => return (null_mut(), Kind::Dead),
-            Target::Foreign => return (self.foreign.as_ptr().wrapping_add(3) as fmi2Component, Kind::Dead),
-        };
-        if let Some(l) = &self.slots[slot].live {
-            return (l.c, Kind::Live(slot));
-        }
-        let addr = self.slots[slot].stale;
-        // A freed address may have been handed out again, to the other slot's instance.
-        for (k, s) in self.slots.iter().enumerate() {
-            if s.live.as_ref().is_some_and(|l| l.c as usize == addr && addr != 0) {
-                return (addr as fmi2Component, Kind::Live(k));
-            }
-        }
-        (addr as fmi2Component, Kind::Dead)
+        self.slots.resolve(t)
     }
 
-    fn live(&mut self, k: Kind) -> Option<&mut Live> {
-        match k {
-            Kind::Live(i) => self.slots[i].live.as_mut(),
-            Kind::Dead => None,
-        }
-    }
-
-    /// The invariants of every returned status; returns it.
+    /// The invariants of every returned status ([`Slots::status`], and no log message
+    /// without an instance to go with); returns it.
     fn status(&mut self, k: Kind, s: fmi2Status, what: &'static str) -> fmi2Status {
-        self.calls += 1;
-        let e = self.tally.entry(what).or_default();
-        if ok_or_warning(s) {
-            e.0 += 1;
-        } else {
-            e.1 += 1;
-        }
-        let code = s as i32;
-        assert!((0..=4).contains(&code), "{what} returned status {code}, not one of fmi2OK..fmi2Fatal");
-        match k {
-            Kind::Dead => {
-                assert_eq!(
-                    s,
-                    fmi2Status::fmi2Error,
-                    "{what} on a NULL, freed or foreign component must return fmi2Error"
-                );
-            }
-            Kind::Live(_) => {
-                let l = self.live(k).expect("live");
-                if l.fatal {
-                    assert!(
-                        s >= fmi2Status::fmi2Error,
-                        "{what} after fmi2Fatal returned {s:?}, must be fmi2Error or fmi2Fatal"
-                    );
-                }
-                if s == fmi2Status::fmi2Fatal {
-                    l.fatal = true;
-                    let last = l.log.last();
-                    self.fatals.push(format!("{what}: {last}"));
-                }
-            }
-        }
-        self.check_logs(what);
+        self.slots.status(k, s as i32, what);
+        let o = log::orphans();
+        assert!(o.is_empty(), "after {what}: {o:?}");
         s
     }
 
-    fn check_logs(&self, what: &'static str) {
-        for slot in &self.slots {
-            if let Some(l) = &slot.live {
-                if l.log.violations() > 0 {
-                    panic!("after {what}: logger contract violations {:?}", l.log.problems());
-                }
-            }
-        }
-        let o = log::orphans();
-        assert!(o.is_empty(), "after {what}: {o:?}");
-    }
-
     fn set_time(&mut self, k: Kind, t: f64) {
-        if let Some(l) = self.live(k) {
-            l.time = t;
-        }
+        self.slots.set_time(k, t);
     }
 
     fn time(&self, k: Kind) -> f64 {
-        match k {
-            Kind::Live(i) => self.slots[i].live.as_ref().map_or(0.0, |l| l.time),
-            Kind::Dead => 0.0,
-        }
+        self.slots.time(k)
     }
 
     /// The last successful time, when the instance will say (after SetFMUstate).
@@ -960,7 +880,7 @@ impl<'a, M: Model> Host<'a, M> {
         visible: bool,
         logging_on: bool,
     ) {
-        if self.slots[slot].live.is_some() {
+        if self.slots.occupied(slot) {
             self.free_instance(if slot == 0 { Target::A } else { Target::B });
         }
         let log = Log::with(Keep::Last);
@@ -995,7 +915,7 @@ impl<'a, M: Model> Host<'a, M> {
                 logging_on as i32,
             )
         };
-        self.calls += 1;
+        self.slots.calls += 1;
         let valid = name_c.as_ref().is_some_and(|n| !n.to_bytes().iter().all(u8::is_ascii_whitespace))
             && ty == fmi2CoSimulation
             && guid_c.as_ref().is_some_and(|g| g.to_bytes() == guid_ok.as_bytes())
@@ -1004,10 +924,7 @@ impl<'a, M: Model> Host<'a, M> {
         assert!(p.is_empty(), "fmi2Instantiate: logger contract violations {p:?}");
         assert_eq!(!c.is_null(), valid, "fmi2Instantiate({name:?}, {fmu_type:?}, {guid:?}, {cb:?}) returned {c:?}");
         if !c.is_null() {
-            for s in &self.slots {
-                assert!(s.live.as_ref().is_none_or(|l| l.c != c), "fmi2Instantiate returned a live instance again");
-            }
-            self.slots[slot].live = Some(Live { c, log, time: 0.0, fatal: false });
+            self.slots.insert(slot, c, log, "fmi2Instantiate");
             self.stepped_ok[slot] = false;
         }
     }
@@ -1015,14 +932,11 @@ impl<'a, M: Model> Host<'a, M> {
     fn free_instance(&mut self, t: Target) {
         let (c, k) = self.resolve(t);
         unsafe { (self.api.fmi2FreeInstance)(c) };
-        self.calls += 1;
-        if let Kind::Live(i) = k {
-            self.check_logs("fmi2FreeInstance");
-            let l = self.slots[i].live.take().expect("live");
-            self.slots[i].stale = l.c as usize;
-            // The log outlived the instance; now it goes.
-            drop(l);
-        }
+        self.slots.calls += 1;
+        // The log outlived the instance; now it goes.
+        drop(self.slots.remove(k, "fmi2FreeInstance"));
+        let o = log::orphans();
+        assert!(o.is_empty(), "after fmi2FreeInstance: {o:?}");
     }
 
     fn do_step(&mut self, c: fmi2Component, k: Kind, tc: f64, h: f64, no_set_prior: bool) -> fmi2Status {
@@ -1235,7 +1149,8 @@ impl<'a, M: Model> Host<'a, M> {
         }
         self.states = [null_mut(); 8];
         if !self.strict.allow_fatal {
-            assert!(self.fatals.is_empty(), "fmi2Fatal (an internal panic) from {:?}", self.fatals);
+            let f = &self.slots.fatals;
+            assert!(f.is_empty(), "fmi2Fatal (an internal panic) from {f:?}");
         }
     }
 
@@ -1254,10 +1169,8 @@ impl<M: Model> Drop for Host<'_, M> {
     fn drop(&mut self) {
         // Free what is still live even when a check failed, so that a failing property
         // test does not leak instances into the next case.
-        for slot in &mut self.slots {
-            if let Some(l) = slot.live.take() {
-                unsafe { (self.api.fmi2FreeInstance)(l.c) };
-            }
+        for l in self.slots.drain() {
+            unsafe { (self.api.fmi2FreeInstance)(l.c) };
         }
         log::clear_orphans();
     }

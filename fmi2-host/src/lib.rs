@@ -12,7 +12,8 @@
 //!   status queries; dropped by fmi2FreeInstance;
 //! - [`Rng`]: the seeded xorshift64* of the test inputs and benchmark problem sets;
 //! - [`calls`]: a host that makes arbitrary call sequences (fuzz targets, property tests)
-//!   and checks the FMI invariants after every call, for any [`fmi2_export::Model`];
+//!   and checks the FMI invariants after every call, for any [`fmi2_export::Model`], with
+//!   [`slots`], its instance bookkeeping, which fmi3-host's call-sequence host shares;
 //! - [`conformance`]: the FMI 2.0 conformance suite, generic over the model, with
 //!   [`conformance_tests!`] making one `#[test]` per check in a model's test binary;
 //! - [`vr`], [`vrs`], [`find_vr`]: value references by name, from a model's variable table.
@@ -23,6 +24,7 @@ pub mod conformance;
 pub mod instance;
 pub mod log;
 pub mod rng;
+pub mod slots;
 
 pub use api::{Api, Library};
 pub use instance::Instance;

@@ -23,6 +23,7 @@
 //! the `arbitrary` feature the types here derive `arbitrary::Arbitrary`, for the cargo-fuzz
 //! target `call_sequence_fmi3`.
 
+use std::collections::BTreeMap;
 use std::ffi::{CStr, CString};
 use std::ptr::{NonNull, null, null_mut};
 
@@ -30,6 +31,7 @@ use fmi2_export::state::{self, Owner};
 use fmi2_export::{Causality, Instance as Core, Model, Type, Variability};
 pub use fmi2_host::calls::{Bytes, Strict};
 use fmi2_host::calls::{CATEGORY_NAMES, Category, Name, Prelude, Real, Size, Target, Tc, Vr, reseal};
+use fmi2_host::slots::{Kind, SlotLog, Slots};
 use fmi3_export::types::fmi3Status::{self, *};
 use fmi3_export::types::*;
 use fmi3_export::{Kind as VarKind, View};
@@ -267,28 +269,6 @@ pub struct Sequence {
 // -----------------------------------------------------------------------------------------
 // The host
 
-struct Live {
-    c: fmi3Instance,
-    log: Box<Log>,
-    /// The communication point as the host tracks it.
-    time: f64,
-    fatal: bool,
-}
-
-#[derive(Default)]
-struct Slot {
-    live: Option<Live>,
-    /// The address of the instance last freed from this slot.
-    stale: usize,
-}
-
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-enum Kind {
-    Live(usize),
-    /// NULL, freed or foreign: not an instance.
-    Dead,
-}
-
 /// The value references a [`Vr`] picks from, and each variable's number of values.
 struct Vrs {
     /// Values per value reference (index = vr).
@@ -351,18 +331,28 @@ pub struct Host<'a, M: Model> {
     api: &'a Api,
     token: &'static str,
     vrs: Vrs,
-    slots: [Slot; 2],
+    slots: Slots<Log>,
     /// The host's fmi3FMUState variables.
     states: [fmi3FMUState; 8],
     last_bytes: Vec<u8>,
-    foreign: Box<[u64; 64]>,
     strict: Strict,
-    pub calls: u64,
-    /// The calls that returned fmi3Fatal, with the instance's last log message.
-    pub fatals: Vec<String>,
-    /// Per function, how many calls returned fmi3OK or fmi3Warning, and how many did not.
-    pub tally: std::collections::BTreeMap<&'static str, (u64, u64)>,
     model: std::marker::PhantomData<M>,
+}
+
+impl SlotLog for Log {
+    fn breaches(&self) -> Option<Vec<String>> {
+        let p = self.problems();
+        (!p.is_empty()).then_some(p)
+    }
+    fn last_text(&self) -> String {
+        self.last().map(|m| m.2).unwrap_or_default()
+    }
+    /// Keeps the log short: only the last message is looked at.
+    fn tidy(&self) {
+        if self.count() > 64 {
+            self.clear();
+        }
+    }
 }
 
 const SENTINEL_BITS: u64 = 0x7ff4_dead_beef_0bad;
@@ -404,16 +394,22 @@ impl<'a, M: Model> Host<'a, M> {
             api,
             token,
             vrs: Vrs::new::<M>(&view),
-            slots: Default::default(),
+            slots: Slots::new("fmi3"),
             states: [null_mut(); 8],
             last_bytes: Vec::new(),
-            foreign: Box::new([0x5a5a_5a5a_5a5a_5a5a; 64]),
             strict,
-            calls: 0,
-            fatals: Vec::new(),
-            tally: Default::default(),
             model: std::marker::PhantomData,
         }
+    }
+
+    /// Per function, how many calls returned fmi3OK or fmi3Warning, and how many did not.
+    pub fn tally(&self) -> &BTreeMap<&'static str, (u64, u64)> {
+        &self.slots.tally
+    }
+
+    /// The calls made.
+    pub fn calls(&self) -> u64 {
+        self.slots.calls
     }
 
     /// The owner of this FMU's serialized states.
@@ -423,83 +419,21 @@ impl<'a, M: Model> Host<'a, M> {
     }
 
     fn resolve(&self, t: Target) -> (fmi3Instance, Kind) {
-        let slot = match t {
-            Target::A => 0,
-            Target::B => 1,
-            Target::Null => return (null_mut(), Kind::Dead),
-            Target::Foreign => return (self.foreign.as_ptr().wrapping_add(3) as fmi3Instance, Kind::Dead),
-        };
-        if let Some(l) = &self.slots[slot].live {
-            return (l.c, Kind::Live(slot));
-        }
-        let addr = self.slots[slot].stale;
-        // A freed address may have been handed out again, to the other slot's instance.
-        for (k, s) in self.slots.iter().enumerate() {
-            if s.live.as_ref().is_some_and(|l| l.c as usize == addr && addr != 0) {
-                return (addr as fmi3Instance, Kind::Live(k));
-            }
-        }
-        (addr as fmi3Instance, Kind::Dead)
+        self.slots.resolve(t)
     }
 
-    fn live(&mut self, k: Kind) -> Option<&mut Live> {
-        match k {
-            Kind::Live(i) => self.slots[i].live.as_mut(),
-            Kind::Dead => None,
-        }
-    }
-
-    /// The invariants of every returned status; returns it.
+    /// The invariants of every returned status ([`Slots::status`]); returns it.
     fn status(&mut self, k: Kind, s: fmi3Status, what: &'static str) -> fmi3Status {
-        self.calls += 1;
-        let e = self.tally.entry(what).or_default();
-        if ok_or_warning(s) {
-            e.0 += 1;
-        } else {
-            e.1 += 1;
-        }
-        let code = s as i32;
-        assert!((0..=4).contains(&code), "{what} returned status {code}, not one of fmi3OK..fmi3Fatal");
-        match k {
-            Kind::Dead => {
-                assert_eq!(s, fmi3Error, "{what} on a NULL, freed or foreign instance must return fmi3Error");
-            }
-            Kind::Live(_) => {
-                let l = self.live(k).expect("live");
-                if l.fatal {
-                    assert!(s >= fmi3Error, "{what} after fmi3Fatal returned {s:?}, must be fmi3Error or fmi3Fatal");
-                }
-                if s == fmi3Fatal {
-                    l.fatal = true;
-                    let last = l.log.last().map(|m| m.2).unwrap_or_default();
-                    self.fatals.push(format!("{what}: {last}"));
-                }
-            }
-        }
-        for slot in &self.slots {
-            if let Some(l) = &slot.live {
-                let p = l.log.problems();
-                assert!(p.is_empty(), "after {what}: logger contract violations {p:?}");
-                // Keep the log short: only the last message is looked at.
-                if l.log.count() > 64 {
-                    l.log.clear();
-                }
-            }
-        }
+        self.slots.status(k, s as i32, what);
         s
     }
 
     fn set_time(&mut self, k: Kind, t: f64) {
-        if let Some(l) = self.live(k) {
-            l.time = t;
-        }
+        self.slots.set_time(k, t);
     }
 
     fn time(&self, k: Kind) -> f64 {
-        match k {
-            Kind::Live(i) => self.slots[i].live.as_ref().map_or(0.0, |l| l.time),
-            Kind::Dead => 0.0,
-        }
+        self.slots.time(k)
     }
 
     /// The instance's time (value reference 0, `time`), after SetFMUState.
@@ -815,7 +749,7 @@ impl<'a, M: Model> Host<'a, M> {
 
     fn instantiate(&mut self, slot: usize, name: &Name, token: &Token, required: u8, flags: [bool; 6]) {
         let [event_mode, early_return, logger, resource, visible, logging_on] = flags;
-        if self.slots[slot].live.is_some() {
+        if self.slots.occupied(slot) {
             self.free_instance(if slot == 0 { Target::A } else { Target::B });
         }
         let log = Log::new();
@@ -849,7 +783,7 @@ impl<'a, M: Model> Host<'a, M> {
                 None,
             )
         };
-        self.calls += 1;
+        self.slots.calls += 1;
         let valid = name_c.as_ref().is_some_and(|n| !n.to_bytes().iter().all(u8::is_ascii_whitespace))
             && token_c.as_ref().is_some_and(|t| t.to_bytes() == self.token.as_bytes())
             && !event_mode
@@ -862,26 +796,15 @@ impl<'a, M: Model> Host<'a, M> {
             "fmi3InstantiateCoSimulation({name:?}, {token:?}, event mode {event_mode}, {required} required) returned {c:?}"
         );
         if !c.is_null() {
-            for s in &self.slots {
-                assert!(
-                    s.live.as_ref().is_none_or(|l| l.c != c),
-                    "fmi3InstantiateCoSimulation returned a live instance again"
-                );
-            }
-            self.slots[slot].live = Some(Live { c, log, time: 0.0, fatal: false });
+            self.slots.insert(slot, c, log, "fmi3InstantiateCoSimulation");
         }
     }
 
     fn free_instance(&mut self, t: Target) {
         let (c, k) = self.resolve(t);
         unsafe { (self.api.fmi3FreeInstance)(c) };
-        self.calls += 1;
-        if let Kind::Live(i) = k {
-            let l = self.slots[i].live.take().expect("live");
-            let p = l.log.problems();
-            assert!(p.is_empty(), "fmi3FreeInstance: logger contract violations {p:?}");
-            self.slots[i].stale = l.c as usize;
-        }
+        self.slots.calls += 1;
+        drop(self.slots.remove(k, "fmi3FreeInstance"));
     }
 
     fn do_step(&mut self, c: fmi3Instance, k: Kind, tc: f64, h: f64, no_set_prior: bool, null_outs: u8) -> fmi3Status {
@@ -1046,7 +969,8 @@ impl<'a, M: Model> Host<'a, M> {
         }
         self.states = [null_mut(); 8];
         if !self.strict.allow_fatal {
-            assert!(self.fatals.is_empty(), "fmi3Fatal (an internal panic) from {:?}", self.fatals);
+            let f = &self.slots.fatals;
+            assert!(f.is_empty(), "fmi3Fatal (an internal panic) from {f:?}");
         }
     }
 
@@ -1064,10 +988,8 @@ impl<'a, M: Model> Host<'a, M> {
 impl<M: Model> Drop for Host<'_, M> {
     fn drop(&mut self) {
         // Free what is still live even when a check failed.
-        for slot in &mut self.slots {
-            if let Some(l) = slot.live.take() {
-                unsafe { (self.api.fmi3FreeInstance)(l.c) };
-            }
+        for l in self.slots.drain() {
+            unsafe { (self.api.fmi3FreeInstance)(l.c) };
         }
     }
 }

@@ -549,16 +549,16 @@ fn main() {
                 assert_eq!(format!("{back:?}"), format!("{seq:?}"), "{name} does not decode back");
                 let host = call_sequence(&back, Strict::default());
                 std::fs::write(format!("{out}/{name}"), &bytes).expect("write");
-                let ok: u64 = host.tally.values().map(|t| t.0).sum();
-                let refused: u64 = host.tally.values().map(|t| t.1).sum();
-                println!("{name}: {} bytes, {ok} calls succeeded, {refused} refused: {:?}", bytes.len(), host.tally);
+                let ok: u64 = host.tally().values().map(|t| t.0).sum();
+                let refused: u64 = host.tally().values().map(|t| t.1).sum();
+                println!("{name}: {} bytes, {ok} calls succeeded, {refused} refused: {:?}", bytes.len(), host.tally());
             }
         }
         Some("show") => {
             for f in &args[2..] {
                 let seq = decode(&std::fs::read(f).expect("read"));
                 let host = call_sequence(&seq, Strict::default());
-                println!("{f}:\n{seq:#?}\n{:?}", host.tally);
+                println!("{f}:\n{seq:#?}\n{:?}", host.tally());
             }
         }
         Some("write-fmi3") => {
@@ -570,16 +570,16 @@ fn main() {
                 assert_eq!(format!("{back:?}"), format!("{seq:?}"), "{name} does not decode back");
                 let host = h3::call_sequence(&back, Strict::default());
                 std::fs::write(format!("{out}/{name}"), &bytes).expect("write");
-                let ok: u64 = host.tally.values().map(|t| t.0).sum();
-                let refused: u64 = host.tally.values().map(|t| t.1).sum();
-                println!("{name}: {} bytes, {ok} calls succeeded, {refused} refused: {:?}", bytes.len(), host.tally);
+                let ok: u64 = host.tally().values().map(|t| t.0).sum();
+                let refused: u64 = host.tally().values().map(|t| t.1).sum();
+                println!("{name}: {} bytes, {ok} calls succeeded, {refused} refused: {:?}", bytes.len(), host.tally());
             }
         }
         Some("show-fmi3") => {
             for f in &args[2..] {
                 let seq = decode3(&std::fs::read(f).expect("read"));
                 let host = h3::call_sequence(&seq, Strict::default());
-                println!("{f}:\n{seq:#?}\n{:?}", host.tally);
+                println!("{f}:\n{seq:#?}\n{:?}", host.tally());
             }
         }
         _ => eprintln!("usage: seeds write DIR | show FILE... | write-fmi3 DIR | show-fmi3 FILE..."),
