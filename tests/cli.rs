@@ -463,6 +463,24 @@ fn motor_torque_limit_in_the_summary() {
     assert_eq!(s["motor"]["first_below_min_s"].as_f64(), Some(0.0));
     assert!(text(&weak.stdout).contains("MOTOR TOO WEAK at 1001 samples"));
 
+    // A heavy spool on a weak motor: its inertia alone asks for more braking torque than
+    // T_max while the platform slows down. Counted from the torques written, per sample.
+    let (brake, out) =
+        simulate_file("motor_brake", "[limits]\nmotor_torque_max = 20.0\n[spools]\ninertia = 50.0\n", &[]);
+    assert!(brake.status.success(), "stderr: {}", text(&brake.stderr));
+    let s: Value = serde_json::from_str(&fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let (header, rows) = csv(&out);
+    let torque: Vec<usize> =
+        (1..=4).map(|i| header.iter().position(|h| *h == format!("torque_{i}_nm")).unwrap()).collect();
+    let t = header.iter().position(|h| h == "time_s").unwrap();
+    let braking: Vec<&Vec<f64>> = rows.iter().filter(|r| torque.iter().any(|&c| r[c] < -20.0)).collect();
+    assert!(!braking.is_empty());
+    assert_eq!(s["motor"]["braking_samples"].as_u64(), Some(braking.len() as u64));
+    assert_eq!(s["motor"]["first_braking_s"].as_f64(), Some(braking[0][t]));
+    assert!(text(&brake.stdout).contains(&format!("MOTOR BRAKING BEYOND T_max at {} samples", braking.len())));
+    // The paper's spools at 700 N·m never brake beyond it.
+    assert_eq!(m["braking_samples"], 0);
+
     let (bad, _) = simulate_file("motor_bad", "[limits]\nmotor_torque_max = -1.0\n", &[]);
     assert_eq!(bad.status.code(), Some(2));
     assert!(text(&bad.stderr).contains("limits.motor_torque_max"), "{}", text(&bad.stderr));

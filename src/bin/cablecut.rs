@@ -318,6 +318,14 @@ fn print_motor(t_max: f64, m: &record::MotorOut, s: &Summary) {
             s.tension_min_n
         );
     }
+    if let (Some(t), Some(w)) = (m.first_braking_s, m.first_braking_wire) {
+        println!(
+            "          MOTOR BRAKING BEYOND T_max at {} sample{} (first wire {w} at t = {} s): T < −{t_max} N·m, from the spool's inertia and damping; the solve bounds tensions from above only",
+            m.braking_samples,
+            if m.braking_samples == 1 { "" } else { "s" },
+            secs(t),
+        );
+    }
 }
 
 /// The human summary on stdout.

@@ -410,11 +410,20 @@ pub struct MotorOut {
     pub below_min_samples: usize,
     pub first_below_min_s: Option<f64>,
     pub first_below_min_wire: Option<usize>,
+    /// Samples where some motor torque lies below −T_max (braking harder than the motor can:
+    /// the solve bounds the tensions from above only, and a wire at τ_min cannot pull less),
+    /// and the first such sample and wire. Only a spool's inertia and damping can do this,
+    /// |c_m β̇ + I_p β̈| > T_max + r_p τ_min.
+    pub braking_samples: usize,
+    pub first_braking_s: Option<f64>,
+    pub first_braking_wire: Option<usize>,
 }
 
 impl MotorOut {
-    /// The motor summary of `samples` within `limits` (τ_min, τ_max); `None` without motor bounds.
-    fn new(samples: &[Sample], limits: (f64, f64)) -> Option<Self> {
+    /// The motor summary of `samples` within `limits` (τ_min, τ_max) for the torque limit
+    /// `t_max`; `None` without motor bounds.
+    fn new(samples: &[Sample], limits: (f64, f64), t_max: Option<f64>) -> Option<Self> {
+        let t_max = t_max?;
         let (min, max) = limits;
         let mut out = Self {
             limited_samples: 0,
@@ -429,6 +438,9 @@ impl MotorOut {
             below_min_samples: 0,
             first_below_min_s: None,
             first_below_min_wire: None,
+            braking_samples: 0,
+            first_braking_s: None,
+            first_braking_wire: None,
         };
         for x in samples {
             let bound = x.motor_bound.as_ref()?;
@@ -439,6 +451,12 @@ impl MotorOut {
                 out.below_min_samples += 1;
                 if out.first_below_min_s.is_none() {
                     (out.first_below_min_s, out.first_below_min_wire) = (Some(x.time), Some(i + 1));
+                }
+            }
+            if let Some(i) = x.torques.iter().position(|&t| t < -t_max) {
+                out.braking_samples += 1;
+                if out.first_braking_s.is_none() {
+                    (out.first_braking_s, out.first_braking_wire) = (Some(x.time), Some(i + 1));
                 }
             }
             for (i, &b) in bound.iter().enumerate() {
@@ -575,7 +593,7 @@ impl Summary {
             min_headroom_time_s: headroom_time,
             min_headroom_bound: headroom.2.name().to_string(),
             motor_torque_max_nm: run.motor_torque_max,
-            motor: MotorOut::new(s, run.tension_limits),
+            motor: MotorOut::new(s, run.tension_limits, run.motor_torque_max),
             safety_factor: run.safety_factor,
             required_breaking_strength_n: required,
             recommended_wire: rope,
