@@ -327,8 +327,9 @@ impl<const N: usize> Decomposition<N> {
         y
     }
 
-    /// τ_p = J (JᵀJ)⁻¹ w = Q [R⁻ᵀ w; 0] (eq. 27).
-    pub fn particular(&self, w: &Wrench) -> PerWire<N> {
+    /// [R⁻ᵀ w; 0], by forward substitution: τ_p before Q.
+    #[inline(always)]
+    fn r_inv_t(&self, w: &Wrench) -> PerWire<N> {
         let r = &self.r;
         let y0 = w[0] / r[0][0];
         let y1 = (w[1] - r[0][1] * y0) / r[1][1];
@@ -337,15 +338,25 @@ impl<const N: usize> Decomposition<N> {
         y[0] = y0;
         y[1] = y1;
         y[2] = y2;
-        self.q_mul(y)
+        y
+    }
+
+    /// For n = 4 the null vector signed so that Σ n_i ≥ 0.
+    #[inline(always)]
+    fn oriented(n: PerWire<N>) -> PerWire<N> {
+        if N == 4 && n.sum() < 0.0 { -n } else { n }
+    }
+
+    /// τ_p = J (JᵀJ)⁻¹ w = Q [R⁻ᵀ w; 0] (eq. 27).
+    pub fn particular(&self, w: &Wrench) -> PerWire<N> {
+        self.q_mul(self.r_inv_t(w))
     }
 
     /// Column `k` (0 ≤ k < r) of the orthonormal null-space basis N of Jᵀ (eq. 29).
     pub fn null_vector(&self, k: usize) -> PerWire<N> {
         let mut e = PerWire::<N>::zeros();
         e[3 + k] = 1.0;
-        let n = self.q_mul(e);
-        if N == 4 && n.sum() < 0.0 { -n } else { n }
+        Self::oriented(self.q_mul(e))
     }
 
     /// τ_p ([`particular`](Self::particular)) and N ([`null_space`](Self::null_space))
@@ -353,14 +364,7 @@ impl<const N: usize> Decomposition<N> {
     /// overlap.
     #[inline(always)]
     pub fn particular_and_null_space(&self, w: &Wrench) -> (PerWire<N>, [PerWire<N>; N]) {
-        let r = &self.r;
-        let y0 = w[0] / r[0][0];
-        let y1 = (w[1] - r[0][1] * y0) / r[1][1];
-        let y2 = (w[2] - r[0][2] * y0 - r[1][2] * y1) / r[2][2];
-        let mut y = PerWire::<N>::zeros();
-        y[0] = y0;
-        y[1] = y1;
-        y[2] = y2;
+        let mut y = self.r_inv_t(w);
         let mut basis = self.null_start();
         for h in [2, 1, 0] {
             self.reflect(h, &mut y);
@@ -370,9 +374,7 @@ impl<const N: usize> Decomposition<N> {
                 }
             }
         }
-        if N == 4 && basis[0].sum() < 0.0 {
-            basis[0] = -basis[0];
-        }
+        basis[0] = Self::oriented(basis[0]);
         (y, basis)
     }
 
@@ -405,9 +407,7 @@ impl<const N: usize> Decomposition<N> {
                 self.reflect(h, y);
             }
         }
-        if N == 4 && basis[0].sum() < 0.0 {
-            basis[0] = -basis[0];
-        }
+        basis[0] = Self::oriented(basis[0]);
         basis
     }
 }
