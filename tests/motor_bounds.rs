@@ -225,13 +225,13 @@ fn motor_below_tension_min_is_infeasible() {
 mod capacity_lp;
 
 use cablecut::model::capacity::capacity;
-use cablecut::model::math::{Jacobian, Wrench};
+use cablecut::model::math::Wrench;
 use cablecut::model::pathcheck::check_path;
 use cablecut::model::scenario::SpoolAccelerationSpec;
 use cablecut::model::tensions::{TensionLimits, WireLimits};
 use cablecut::model::workspace::{StaticCut, grid};
 use capacity_lp::{Lp, clarabel_capacity};
-use common::{Rng, cases, random_machine, random_pose, random_wrench};
+use common::{Rng, capacity_problem, cases, random_machine, random_pose, random_wrench};
 
 /// Capacity with a bound per wire against Clarabel's LP over (τ, s) with the same bounds:
 /// random machines, poses and wrenches; each τ_max,i drawn around τ_max, some below the rest
@@ -241,16 +241,10 @@ fn per_wire_capacity_against_clarabel<const N: usize>(seed: u64) {
     let (mut compared, mut none, mut lifted, mut unknown) = (0, 0, 0, 0);
     let mut worst = 0.0f64;
     for case in 0..cases(40, 300) {
-        let m = random_machine::<N>(&mut rng);
-        let pose = random_pose(&mut rng, &m);
-        let Some(w) = Wires::at(&m, &pose) else { continue };
-        let j: Jacobian<N> = w.jacobian;
-        let w0 = Wrench::new(rng.range(-20.0, 20.0), m.mass * 9.81 + rng.range(0.0, 50.0), rng.range(-2.0, 2.0));
-        let w1 = random_wrench(&mut rng, 50.0, 5000.0);
-        let min = rng.range(0.0, 50.0);
-        let max = min + rng.log_range(200.0, 7e4);
+        let (j, w0, w1, common) = capacity_problem::<N>(&mut rng);
+        let (min, max) = (common.min, common.max);
         let upper = PerWire::<N>::from_fn(|_, _| min + (max - min) * rng.range(0.05, 1.0));
-        let lim = WireLimits::with_upper(&TensionLimits { min, max }, &upper);
+        let lim = WireLimits::with_upper(&common, &upper);
         let Ok(ours) = capacity(&j, &w0, &w1, &lim) else { continue };
         let (top, bottom) =
             (clarabel_capacity(&j, &w0, &w1, &lim, 1.0, 1e-11), clarabel_capacity(&j, &w0, &w1, &lim, -1.0, 1e-11));

@@ -12,25 +12,10 @@ use cablecut::model::tensions::{TensionLimits, solve};
 use cablecut::model::workspace::{StaticCut, contact_direction, grid};
 use cablecut::model::{Scenario, Simulation};
 use capacity_lp::{Lp, clarabel_capacity};
-use common::{PAPER_ENERGY, Rng, cases, random_machine, random_pose, random_wrench};
+use common::{PAPER_ENERGY, Rng, capacity_problem as problem, cases};
 
 fn feasible<const N: usize>(j: &Jacobian<N>, w: &Wrench, lim: &TensionLimits) -> bool {
     solve(j, w, lim).unwrap().feasible
-}
-
-/// A random capacity problem: a random machine and pose, a weight-like w0, a cut-like w1, and
-/// bounds wide enough that a good share of the poses are feasible at rest.
-fn problem<const N: usize>(rng: &mut Rng) -> (Jacobian<N>, Wrench, Wrench, TensionLimits) {
-    loop {
-        let m = random_machine::<N>(rng);
-        let pose = random_pose(rng, &m);
-        let Some(w) = cablecut::model::kinematics::Wires::at(&m, &pose) else { continue };
-        let w0 = Wrench::new(rng.range(-20.0, 20.0), m.mass * 9.81 + rng.range(0.0, 50.0), rng.range(-2.0, 2.0));
-        let w1 = random_wrench(rng, 50.0, 5000.0);
-        let min = rng.range(0.0, 50.0);
-        let lim = TensionLimits { min, max: min + rng.log_range(200.0, 7e4) };
-        return (w.jacobian, w0, w1, lim);
-    }
 }
 
 #[derive(Default, Debug)]

@@ -4,7 +4,9 @@
 use cablecut::model::Simulation;
 use cablecut::model::Step;
 use cablecut::model::geometry::Machine;
-use cablecut::model::math::{PerWire, Pose, Vec2, Wrench};
+use cablecut::model::kinematics::Wires;
+use cablecut::model::math::{Jacobian, PerWire, Pose, Vec2, Wrench};
+use cablecut::model::tensions::TensionLimits;
 use std::f64::consts::{PI, TAU};
 
 /// xorshift64*, seeded: the shared generator of the test inputs and the bench problem sets.
@@ -92,5 +94,20 @@ pub fn proptest_config(n: u32) -> proptest::test_runner::Config {
         Config { rng_seed: RngSeed::Fixed(20261213), ..config }
     } else {
         config
+    }
+}
+
+/// A random capacity problem: a random machine and pose, a weight-like w0, a cut-like w1, and
+/// bounds wide enough that a good share of the poses are feasible at rest.
+pub fn capacity_problem<const N: usize>(rng: &mut Rng) -> (Jacobian<N>, Wrench, Wrench, TensionLimits) {
+    loop {
+        let m = random_machine::<N>(rng);
+        let pose = random_pose(rng, &m);
+        let Some(w) = Wires::at(&m, &pose) else { continue };
+        let w0 = Wrench::new(rng.range(-20.0, 20.0), m.mass * 9.81 + rng.range(0.0, 50.0), rng.range(-2.0, 2.0));
+        let w1 = random_wrench(rng, 50.0, 5000.0);
+        let min = rng.range(0.0, 50.0);
+        let lim = TensionLimits { min, max: min + rng.log_range(200.0, 7e4) };
+        return (w.jacobian, w0, w1, lim);
     }
 }
